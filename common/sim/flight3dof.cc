@@ -9,6 +9,7 @@
 #include "common/environment/earth_frames.h"
 #include "common/environment/wgs84.h"
 #include "common/math/quaternion.h"
+#include "common/util/messages.h"
 
 namespace titan::sim {
 
@@ -47,6 +48,7 @@ class Flight3Dof final : public HybridSystem {
         vehicle_(mission.vehicle()),
         wind_(wind),
         options_(options),
+        quaternion_gain_(EffectiveQuaternionGain(options)),
         guidance_(options.guidance),
         schedule_(mission.stage0_steering().Schedule()),
         schedule_breaks_(schedule_.BreakTimes()) {
@@ -316,14 +318,14 @@ class Flight3Dof final : public HybridSystem {
       e.xdot.segment<3>(0) = v;
       e.xdot.segment<3>(3) = w_E.cross(v);
       e.xdot.segment<4>(7) =
-          math::QuaternionRate(x.segment<4>(7), e.R_IB.transpose() * w_E, options_.quaternion_gain);
+          math::QuaternionRate(x.segment<4>(7), e.R_IB.transpose() * w_E, quaternion_gain_);
       return e;
     }
     e.xdot.segment<3>(0) = v;
     e.xdot.segment<3>(3) = e.R_IB * force_B / m + g;
     if (steering_ == Steering::kOpenLoop) {
       e.xdot.segment<4>(7) = math::QuaternionRate(
-          x.segment<4>(7), schedule_.CommandedRate(t, phase_time_), options_.quaternion_gain);
+          x.segment<4>(7), schedule_.CommandedRate(t, phase_time_), quaternion_gain_);
     }
     return e;
   }
@@ -361,6 +363,7 @@ class Flight3Dof final : public HybridSystem {
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   FlightOptions options_;
+  double quaternion_gain_;
   gnc::AscentGuidance guidance_;
   gnc::OpenLoopSchedule schedule_;
   std::vector<double> schedule_breaks_;  // the schedule's segment boundaries [s]
@@ -448,6 +451,24 @@ std::vector<EventSpec> MakeSpecs(const mission::Mission& m, double* staging, dou
 }
 
 }  // namespace
+
+double EffectiveQuaternionGain(const FlightOptions& options) {
+  using util::Str;
+  const double h = options.integrator.nominal_step;
+  if (!options.quaternion_gain) return options.use_cvodes ? 1.0 : std::min(1.0, 0.5 / h);
+  const double k = *options.quaternion_gain;
+  if (!std::isfinite(k) || k < 0.0) {
+    throw std::invalid_argument("FlightOptions.quaternion_gain must be finite and >= 0; got " +
+                                Str(k) + " /s");
+  }
+  if (!options.use_cvodes && k * h > 1.0) {
+    throw std::invalid_argument(
+        "FlightOptions.quaternion_gain times integrator.nominal_step must be <= 1 (the norm "
+        "error's pole -2k would leave the step's stability region); got " +
+        Str(k) + " /s x " + Str(h) + " s");
+  }
+  return k;
+}
 
 FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindProfile* wind,
                      const FlightOptions& options, bool keep_history) {

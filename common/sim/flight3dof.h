@@ -52,8 +52,12 @@ struct FlightOptions {
   //! Tight by default; the internal step is capped so that conditions are not stepped over.
   CvodesOptions cvodes{1e-10, 1e-8, CvodesOptions::kMaxAdamsOrder, 0.25, 0.0, 10'000'000};
   gnc::AscentGuidanceOptions guidance;
-  double quaternion_gain = 1.0;  //!< [1/s] norm stabilisation of q_cmd
-  double t_max = 2000.0;         //!< [s] safety stop
+  //! [1/s] gain k of the norm stabilisation of q_cmd (math::QuaternionRate). The norm error
+  //! decays with the pole -2k, so on the fixed-step integrators 2 k h must lie inside the
+  //! method's stability region (RKL3 on the real axis: 2.51). Unset: k = min(1 /s, 0.5 / h), so
+  //! |lambda| h <= 1 at every step size; 1 /s with CVODES. See EffectiveQuaternionGain.
+  std::optional<double> quaternion_gain;
+  double t_max = 2000.0;  //!< [s] safety stop
 };
 
 struct FlightEvent {
@@ -75,6 +79,11 @@ struct FlightResult {
   long long derivative_evaluations = 0;
   std::vector<FlightSample> history;  //!< step ends, when asked for
 };
+
+//! The norm-stabilisation gain the flight uses [1/s]: options.quaternion_gain when set (finite,
+//! >= 0 and, on the fixed-step integrators, 2 k h <= 2), otherwise the default above. Throws
+//! std::invalid_argument naming the field and the value.
+double EffectiveQuaternionGain(const FlightOptions& options);
 
 //! Flies the mission in 3-DOF with the given wind (null: calm). Throws std::invalid_argument for
 //! invalid options; an expected failure (guidance cannot meet its aim, the step limit) is

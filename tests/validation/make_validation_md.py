@@ -3,13 +3,19 @@
 
 Usage: tests/validation/make_validation_md.py BUILD_DIR [OUT]  (runs BUILD_DIR/client/titan-top)
 """
+import csv
 import json
+import math
+import os
+import shutil
 import subprocess
 import sys
+import tempfile
 
 build = sys.argv[1]
 out_path = sys.argv[2] if len(sys.argv) > 2 else "docs/validation.md"
 top = build + "/client/titan-top"
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def simulate(*args):
@@ -21,9 +27,61 @@ c = simulate()
 f = simulate("--step", "0.04")
 one = simulate("--step", "1.0")
 quarter = simulate("--step", "0.25")
+eighth = simulate("--step", "0.125")
+w_half = simulate("--wind", "data/winds/severe.csv")
+w_quarter = simulate("--wind", "data/winds/severe.csv", "--step", "0.25")
+w_eighth = simulate("--wind", "data/winds/severe.csv", "--step", "0.125")
 cv = simulate("--integrator", "cvodes")
 w = simulate("--wind", "data/winds/severe.csv")
 ev = {e["name"]: e["time_s"] for e in c["events"]}
+
+# Stage 0 pitch-program scan (see "Not calibrated"): edited copies of the bundled mission.
+# Kick over 10-25 s, then per segment (25-55, 55-85, 85-131 s) rate [deg/s] and angular
+# acceleration [deg/s^2], fitted by coordinate descent to minimise the sum of alpha^2 over
+# 25-131 s in the calm 3-DOF flight.
+SCAN = [(-0.35, [-0.1688, -0.25, -0.2069], [-0.00354, -0.00031, 0.00083]),
+        (-0.7, [-0.2625, -0.4594, -0.3037], [-0.01135, -0.00125, -0.00042]),
+        (-1.0, [-0.35, -0.6031, -0.3788], [-0.01646, 0.0, 0.00063]),
+        (-1.3, [-0.025, -0.6438, -0.3787], [-0.02625, 0.0, 0.00083])]
+
+
+def edited_mission(kick, rates, accels, aim=None):
+    d = tempfile.mkdtemp(prefix="titan-scan-")
+    src = os.path.join(root, "data", "missions", "titan4")
+    for name in os.listdir(src):
+        if os.path.isfile(os.path.join(src, name)):
+            shutil.copy(os.path.join(src, name), d)
+    m = json.load(open(os.path.join(d, "mission.json")))
+    segs = m["stage0_steering"]["pitch_yaw_segments"]
+    segs[0]["pitch_rate"]["value"] = kick
+    for seg, rate, acc in zip(segs[1:], rates, accels):
+        seg["pitch_rate"]["value"] = rate
+        seg["pitch_acceleration_deg_s2"] = acc
+    if aim:
+        m["targets"]["stage1_burnout_aim"]["radius"]["value"] = aim[0]
+        m["targets"]["stage1_burnout_aim"]["radius_rate"]["value"] = aim[1]
+    json.dump(m, open(os.path.join(d, "mission.json"), "w"))
+    return d
+
+
+scan_rows = []
+for kick, rates, accels in SCAN:
+    d = edited_mission(kick, rates, accels)
+    hist = os.path.join(d, "history.csv")
+    r = simulate("--mission", d, "--history", hist)
+    e = {x["name"]: x["time_s"] for x in r["events"]}
+    rows = list(csv.DictReader(open(hist)))
+    h131 = next(float(x["altitude_m"]) for x in rows if float(x["time_s"]) >= 131.0)
+    scan_rows.append((-kick, e["max_q"], r["max_q_psf"], r["max_qalpha_psf_deg"],
+                      e["fairing_separation"], h131 / 1000.0))
+    shutil.rmtree(d)
+fair = []
+for aim in ((6530000, 100), (6520000, 60), (6510000, 40), (6500000, 20), (6540000, 0)):
+    d = edited_mission(*SCAN[1], aim=aim)
+    r = simulate("--mission", d)
+    fair.append({x["name"]: x["time_s"] for x in r["events"]}["fairing_separation"])
+    shutil.rmtree(d)
+aim_range = (min(fair), max(fair))
 ef = {e["name"]: e["time_s"] for e in f["events"]}
 paper = [
     ("go_inertial", "Go-inertial", -4.0), ("srm_ignition", "SRM ignition", 0.0),
@@ -94,14 +152,49 @@ for name, r in (("RKL3 1.0 s", one), ("RKL3 0.5 s", c), ("RKL3 0.25 s", quarter)
 L += ["", "RKL3 at 0.5 s against CVODES: %.3f lb of margin and %.4f s of cutoff time apart (goal: 1 lb"
       % (c["margin_lb"] - cv["margin_lb"], ev["stage2_shutdown"] - ecv["stage2_shutdown"]),
       "and 0.01 s; guarded by the unit test Flight3Dof.HalfSecondRkl3AgreesWithTheCvodesReference).",
-      "The margin errors at 1, 0.5 and 0.25 s (%.3f, %.3f, %.3f lb) are too small to show the"
-      % (one["margin_lb"] - cv["margin_lb"], c["margin_lb"] - cv["margin_lb"], quarter["margin_lb"] - cv["margin_lb"]),
-      "method's third order cleanly: at this level the guidance solve's own tolerances (1 mm,",
-      "1e-6 m/s) and the event tolerance take over; the convergence study is still to be done.", "",
-      "## Not yet calibrated", "",
-      "- max q comes at %.1f s (paper 57.5 s) and the fairing separates at %.1f s (paper 243.4 s):"
+      "", "## Convergence of the margin with the step (check)", "",
+      "Where the break points lie closer together than the step (the SRM build-up and tail-off)",
+      "the steps are set by the knots alone, so that part of the discrete flight does not change",
+      "with the nominal step; the rest converges with the method's order. The margin then behaves",
+      "as m(h) = m0 + C h^3, and the differences of successive halvings shrink eightfold:", "",
+      "| wind | m(0.5 s), lb | m(0.25 s), lb | m(0.125 s), lb | m(0.5) - m(0.25) | m(0.25) - m(0.125) | observed order |",
+      "|---|---|---|---|---|---|---|"]
+
+
+def order_row(name, a, b, c3):
+    d1 = a["margin_lb"] - b["margin_lb"]
+    d2 = b["margin_lb"] - c3["margin_lb"]
+    return "| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f |" % (
+        name, a["margin_lb"], b["margin_lb"], c3["margin_lb"], d1, d2, math.log2(d1 / d2))
+
+
+L += [order_row("calm", c, quarter, eighth), order_row("severe", w_half, w_quarter, w_eighth),
+      "", "The unit test Flight3Dof.Rkl3MarginConvergesAtThirdOrder checks the order (3 +- 0.4) for",
+      "both winds and, with one quaternion-stabilisation gain for all steps, from 1 s as well. The",
+      "limit m0 lies %.3f lb from CVODES: the knot-limited part is integrated by RKL3 on the knot"
+      % (eighth["margin_lb"] - cv["margin_lb"]),
+      "intervals at every nominal step, and only steps below about 0.1 s subdivide those.",
+      "",
+      "The norm stabilisation of the commanded quaternion has the pole -2k. Its gain defaults to",
+      "k = min(1 /s, 0.5 / h) (|lambda| h <= 1), 1 /s with CVODES; with k = 1 /s fixed, a 1.5 s step",
+      "lay outside the RKL3 stability region and the flight diverged (test Flight3Dof.LongStepsStayStable).",
+      "", "## Not calibrated: max q time and fairing separation", "",
+      "max q comes at %.1f s (paper 57.5 s) and the fairing separates at %.1f s (paper 243.4 s)."
       % (ev["max_q"], ev["fairing_separation"]),
-      "  the stage 0 pitch program and the stage I aim are still the placeholders of the sizing",
-      "  estimate, and stage I climbs too steeply (the free-molecular heating falls below 1135 W/m^2",
-      "  early)."]
+      "The calibration targets (staging, stage I and II shutdown, POI) are met; these two are not,",
+      "and the flights below show why they cannot be reached by the stage 0 pitch program or the",
+      "stage I aim with this vehicle model. Each row flies the bundled mission with a stronger",
+      "pitch-over kick over 10-25 s followed by rates and angular accelerations fitted (least",
+      "squares) to keep the angle of attack near zero over 25-131 s, stage I aim as bundled:", "",
+      "| kick, deg/s | max q time, s | max q, psf | max q-alpha, psf deg | fairing separation, s | altitude at 131 s, km |",
+      "|---|---|---|---|---|---|"]
+for row in scan_rows:
+    L.append("| %.2f | %.2f | %.0f | %.0f | %.1f | %.1f |" % row)
+L += ["", "Stronger kicks move max q later only slowly (it is set mainly by the SRM thrust against",
+      "the vehicle mass, and the UA1207 thrust trace is not public) and at the price of q-alpha;",
+      "the fairing's separation on the 1135 W/m^2 free-molecular criterion does not pass about",
+      "200 s. Lowering the stage I aim (radius 6500-6540 km, radius rate 0-100 m/s, kick 0.7",
+      "deg/s) moved it between %.1f and %.1f s. Reaching 243 s would need a depressed stage I" % aim_range,
+      "trajectory that this vehicle does not fly; the criterion is kept (it is physical) and the",
+      "difference is stated. The optimiser (Table 1 controls) reshapes stage 0 later."]
 open(out_path, "w").write("\n".join(L) + "\n")

@@ -1,8 +1,10 @@
 #include "common/sim/flight3dof.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -143,6 +145,73 @@ TEST(Flight3Dof, DeterministicAndTheWindChangesTheLoads) {
   // so q-alpha and q-beta, grow.
   EXPECT_GT(w.max_q_alpha + w.max_q_beta, 1.5 * (a.max_q_alpha + a.max_q_beta));
   EXPECT_NE(w.margin, a.margin);
+}
+
+// Third-order convergence of the margin. Where the steps are set by the break points (the SRM
+// build-up and tail-off, where the knots lie closer than the step) the discrete flight does not
+// change with the nominal step, so the margin behaves as m(h) = m0 + C h^3 and the successive
+// differences shrink eightfold per halving. Measured orders: calm 3.14, severe 2.98 (0.5, 0.25,
+// 0.125 s); with the quaternion gain at 0.5 /s for all three steps, calm 3.27 from 1 s and
+// 3.10 from 0.5 s. A second-order method would give 2.
+double ObservedMarginOrder(const char* wind_name, double h0, double quaternion_gain = 1.0) {
+  const auto wind = Wind(wind_name);
+  double m[3];
+  for (int k = 0; k < 3; ++k) {
+    FlightOptions options;
+    options.integrator.nominal_step = h0 / std::pow(2.0, k);
+    options.quaternion_gain = quaternion_gain;  // one system for the three steps
+    const auto r = Fly3Dof(Titan4(), &wind, options);
+    EXPECT_TRUE(r.completed) << r.message;
+    m[k] = r.margin / 0.45359237;
+  }
+  const double order = std::log2((m[1] - m[0]) / (m[2] - m[1]));
+  std::printf("[ measure  ] %s margin at %g, %g, %g s: %.6f %.6f %.6f lb, observed order %.2f\n",
+              wind_name, h0, h0 / 2, h0 / 4, m[0], m[1], m[2], order);
+  return order;
+}
+
+TEST(Flight3Dof, Rkl3MarginConvergesAtThirdOrder) {
+  EXPECT_NEAR(ObservedMarginOrder("calm", 0.5), 3.0, 0.4);
+  EXPECT_NEAR(ObservedMarginOrder("severe", 0.5), 3.0, 0.4);
+  EXPECT_NEAR(ObservedMarginOrder("calm", 1.0, 0.5), 3.0, 0.4);
+  EXPECT_NEAR(ObservedMarginOrder("calm", 0.5, 0.5), 3.0, 0.4);
+}
+
+// The norm stabilisation of the commanded quaternion has the pole -2k: with k = 1 /s fixed, a
+// 1.5 s step put it outside the RKL3 stability region, the norm grew and the margin came out
+// 222 lb high (at 2 s the flight ended in NaN). The default gain now follows the step.
+TEST(Flight3Dof, LongStepsStayStable) {
+  const auto wind = Wind("calm");
+  const auto base = Fly3Dof(Titan4(), &wind);
+  for (const double h : {1.5, 2.0}) {
+    FlightOptions options;
+    options.integrator.nominal_step = h;
+    EXPECT_DOUBLE_EQ(EffectiveQuaternionGain(options), 0.5 / h);
+    const auto r = Fly3Dof(Titan4(), &wind, options);
+    ASSERT_TRUE(r.completed) << h << ": " << r.message;
+    // Third-order error at 1 s is 0.15 lb; at 2 s about eight times that.
+    EXPECT_NEAR(r.margin / 0.45359237, base.margin / 0.45359237, 3.0) << h;
+  }
+}
+
+TEST(Flight3Dof, RejectsAQuaternionGainOutsideTheStepsStabilityRegion) {
+  const auto calm = Wind("calm");
+  FlightOptions options;
+  options.integrator.nominal_step = 0.5;
+  options.quaternion_gain = 2.5;
+  EXPECT_THAT([&] { (void)Fly3Dof(Titan4(), &calm, options); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::AllOf(
+                  testing::HasSubstr("FlightOptions.quaternion_gain times integrator.nominal_step"),
+                  testing::HasSubstr("2.5"))));
+  options.quaternion_gain = -1.0;
+  EXPECT_THAT([&] { (void)Fly3Dof(Titan4(), &calm, options); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("FlightOptions.quaternion_gain must be finite and >= 0")));
+  options.quaternion_gain = 2.0;  // k h = 1: allowed
+  EXPECT_DOUBLE_EQ(EffectiveQuaternionGain(options), 2.0);
+  options.use_cvodes = true;
+  options.quaternion_gain.reset();
+  EXPECT_DOUBLE_EQ(EffectiveQuaternionGain(options), 1.0);
 }
 
 TEST(Flight3Dof, RejectsInvalidIntegratorOptions) {
