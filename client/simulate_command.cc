@@ -1,4 +1,4 @@
-// titan-top simulate: flies the mission once (3-DOF for now) with a wind profile and prints the
+// titan-top simulate: flies the mission once (6-DOF or 3-DOF) with a wind profile and prints the
 // event table, the injection conditions and the loads; --json prints one JSON object instead.
 
 #include <cmath>
@@ -16,6 +16,7 @@
 #include "common/mission/mission.h"
 #include "common/mission/wind_file.h"
 #include "common/sim/flight3dof.h"
+#include "common/sim/flight6dof.h"
 #include "common/util/command_line.h"
 #include "common/util/data_paths.h"
 #include "common/util/json.h"
@@ -47,7 +48,7 @@ int RunSimulate(int argc, const char* const* argv) {
       {{"mission", true, "mission directory (default: <data>/missions/titan4)", "DIR"},
        {"wind", true, "wind profile CSV (default: <data>/winds/calm.csv)", "FILE"},
        {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
-       {"model", true, "3dof (6dof arrives with the rotational dynamics)", "MODEL"},
+       {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
        {"integrator", true, "rkl3, rk4 or cvodes (the tight reference; default: rkl3)", "NAME"},
        {"step", true, "integration step [s] (default: 0.5)", "S"},
        {"history", true, "write the time history (one row per step) to this CSV file", "FILE"},
@@ -60,10 +61,9 @@ int RunSimulate(int argc, const char* const* argv) {
   if (!cl.positional().empty()) {
     throw std::invalid_argument("unexpected argument '" + cl.positional().front() + "'");
   }
-  const std::string model = cl.GetString("model", "3dof");
-  if (model != "3dof") {
-    throw std::invalid_argument("option --model: '" + model +
-                                "' is not available (this version flies 3dof)");
+  const std::string model = cl.GetString("model", "6dof");
+  if (model != "3dof" && model != "6dof") {
+    throw std::invalid_argument("option --model: '" + model + "' is not 6dof or 3dof");
   }
   sim::FlightOptions options;
   const std::string integrator = cl.GetString("integrator", "rkl3");
@@ -92,19 +92,37 @@ int RunSimulate(int argc, const char* const* argv) {
   const auto wind = mission::ReadWindProfile(wind_file);
   const std::string history_file = cl.GetString("history", "");
 
-  const auto r = sim::Fly3Dof(mission, &wind, options, !history_file.empty());
+  const bool keep = !history_file.empty();
+  const auto r = model == "6dof" ? sim::Fly6Dof(mission, &wind, options, keep)
+                                 : sim::Fly3Dof(mission, &wind, options, keep);
   const Poi poi = PoiOf(r.poi);
   if (!history_file.empty()) {
     std::ofstream out(history_file);
     if (!out) throw std::invalid_argument("option --history: cannot write '" + history_file + "'");
     out << "time_s,altitude_m,speed_mps,mass_kg,mach,q_Pa,alpha_deg,beta_deg,thrust_N,"
-           "axial_accel_mps2\n";
+           "axial_accel_mps2";
+    if (model == "6dof") {
+      out << ",q0,q1,q2,q3,p_dps,q_dps,r_dps,roll_error_deg,pitch_error_deg,yaw_error_deg,"
+             "roll_cmd_deg,pitch_cmd_deg,yaw_cmd_deg,max_deflection_deg,limited";
+    }
+    out << "\n";
     for (const auto& s : r.history) {
-      char line[256];
-      std::snprintf(line, sizeof(line), "%.3f,%.2f,%.3f,%.2f,%.4f,%.2f,%.4f,%.4f,%.1f,%.4f\n", s.t,
+      char line[512];
+      std::snprintf(line, sizeof(line), "%.3f,%.2f,%.3f,%.2f,%.4f,%.2f,%.4f,%.4f,%.1f,%.4f", s.t,
                     s.altitude, s.v_I.norm(), s.mass, s.mach, s.dynamic_pressure, s.alpha * kDeg,
                     s.beta * kDeg, s.thrust, s.sensed_axial_acceleration);
       out << line;
+      if (model == "6dof") {
+        std::snprintf(line, sizeof(line),
+                      ",%.9f,%.9f,%.9f,%.9f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d",
+                      s.q_IB[0], s.q_IB[1], s.q_IB[2], s.q_IB[3], s.w_B.x() * kDeg,
+                      s.w_B.y() * kDeg, s.w_B.z() * kDeg, s.attitude_error_B.x() * kDeg,
+                      s.attitude_error_B.y() * kDeg, s.attitude_error_B.z() * kDeg,
+                      s.control.x() * kDeg, s.control.y() * kDeg, s.control.z() * kDeg,
+                      s.max_deflection * kDeg, s.deflection_limited ? 1 : 0);
+        out << line;
+      }
+      out << "\n";
     }
   }
   if (cl.Has("json")) {
@@ -132,6 +150,13 @@ int RunSimulate(int argc, const char* const* argv) {
     j["max_q_psf"] = r.max_dynamic_pressure / kPsf;
     j["max_qalpha_psf_deg"] = r.max_q_alpha / kPsf * kDeg;
     j["max_qbeta_psf_deg"] = r.max_q_beta / kPsf * kDeg;
+    if (model == "6dof") {
+      j["max_alpha_deg"] = r.max_alpha * kDeg;
+      j["max_beta_deg"] = r.max_beta * kDeg;
+      j["max_deflection_deg"] = r.max_deflection * kDeg;
+      j["max_attitude_error_deg"] = r.max_attitude_error * kDeg;
+      j["max_quaternion_norm_error"] = r.max_quaternion_norm_error;
+    }
     j["steps"] = static_cast<double>(r.steps);
     j["derivative_evaluations"] = static_cast<double>(r.derivative_evaluations);
     std::cout << j.Dump() << "\n";

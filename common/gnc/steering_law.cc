@@ -280,6 +280,7 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
     v_go = horizontal_speed * dhat + aim.radius_rate * rhat - v0;
   }
 
+  bool propellant_limited = false;  // the last iterate needed more burn than available
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     // Time to go: the burn to depletion is fixed; a speed aim burns for the ideal velocity gain
     // (here from the previous iterate, limited to the burn available; checked again below).
@@ -326,10 +327,16 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
       return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
     }
     if (speed_aim) {
-      t_go = -tau * std::expm1(-v_go_norm / ve);
-      if (t_go > t_available || !(t_go < tau)) {
+      // The burn the velocity to be gained asks for. The early iterates (from the cold start's
+      // cutoff point above the current position) overestimate it, so a burn longer than the
+      // one available is clamped to it and the iteration goes on: only a solve that still
+      // needs more at its end is short of propellant (below).
+      const double t_needed = -tau * std::expm1(-v_go_norm / ve);
+      if (!(t_needed < tau)) {
         return Unsolved(previous, SolveStatus::kInsufficientPropellant, iteration, r_f, v_f);
       }
+      propellant_limited = t_needed > t_available;
+      t_go = std::min(t_needed, t_available);
       ti = ComputeThrustIntegrals(ve, tau, t_go);
       r_grav = (t_go * t_go) * (g0 / 3.0 + g_f / 6.0);
       v_grav = (0.5 * t_go) * (g0 + g_f);
@@ -397,7 +404,10 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
       return solution;
     }
   }
-  return Unsolved(previous, SolveStatus::kNotConverged, options.max_iterations, r_f, v_f);
+  return Unsolved(
+      previous,
+      propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
+      options.max_iterations, r_f, v_f);
 }
 
 Eigen::Vector3d ThrustDirection(const SteeringParameters& parameters, double t) {

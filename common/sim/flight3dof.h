@@ -43,6 +43,14 @@ struct FlightSample {
   double thrust = 0.0;                            //!< [N] total
   double sensed_axial_acceleration = 0.0;         //!< [m/s^2] non-gravitational, along x_B
   double heating_rate = 0.0;                      //!< 0.5 rho V^3 [W/m^2]
+  // Six-DOF only (zero in 3-DOF):
+  Eigen::Vector4d q_IB = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);  //!< attitude, scalar first
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();               //!< [rad/s] body rate
+  Eigen::Vector3d attitude_error_B = Eigen::Vector3d::Zero();  //!< [rad] roll, pitch, yaw
+  Eigen::Vector3d control =
+      Eigen::Vector3d::Zero();      //!< [rad] autopilot commands (roll, pitch, yaw)
+  double max_deflection = 0.0;      //!< [rad] largest |deflection| of any engine after the limits
+  bool deflection_limited = false;  //!< an engine's deflection was clamped at its limit
 };
 
 struct FlightOptions {
@@ -75,6 +83,12 @@ struct FlightResult {
   double max_dynamic_pressure = 0.0;  //!< [Pa] over stage 0 (step ends and events)
   double max_q_alpha = 0.0;           //!< [Pa rad] |q alpha| max over load relief
   double max_q_beta = 0.0;            //!< [Pa rad] |q beta| max over load relief
+  // Six-DOF only (zero in 3-DOF), over the powered flight from liftoff:
+  double max_alpha = 0.0;                  //!< [rad] |alpha| max after the tower (t > 10 s)
+  double max_beta = 0.0;                   //!< [rad] |beta| max after the tower
+  double max_deflection = 0.0;             //!< [rad] largest engine deflection
+  double max_attitude_error = 0.0;         //!< [rad] largest |attitude error|
+  double max_quaternion_norm_error = 0.0;  //!< | |q_IB| - 1 | max at step ends
   long long steps = 0;
   long long derivative_evaluations = 0;
   std::vector<FlightSample> history;  //!< step ends, when asked for

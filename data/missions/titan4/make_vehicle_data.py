@@ -59,7 +59,7 @@ PAYLOAD_MASS = 13000.0  # [kg] payload the mass-property tables are built with (
 # [kg] CALIBRATED payload flown (3-DOF flight, calm wind, 0.5 s): stage II margin about 2,100 lb
 # (paper Table 6) with the cutoff true anomaly below; the difference from PAYLOAD_MASS is added
 # at load as a rigid body (mass_properties_reference_mass).
-PAYLOAD_FLOWN = 12700.0
+PAYLOAD_FLOWN = 12830.0
 # [deg] CALIBRATED true anomaly of the stage II cutoff on the park orbit: puts the argument of
 # perigee at POI on the paper's 84.2 deg (Table 5).
 CUTOFF_TRUE_ANOMALY = 14.95

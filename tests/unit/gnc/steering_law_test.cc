@@ -433,6 +433,34 @@ TEST(SolveSteeringTest, InsufficientPropellantKeepsThePreviousParameters) {
   ExpectSameParameters(s.parameters, previous);
 }
 
+// The cold start's first iterate (cutoff point above the current position, gravity along the
+// current vertical at both ends) overestimates the burn. A stage whose propellant suffices
+// only for the converged burn must still be solved: the iterates are clamped to the burn
+// available and only a solve that needs more at its end is short of propellant. (In the
+// bundled flight the first stage II solve at 315 s asked 230 s of 224 s available and the
+// guidance held the attitude for 126 s before this rule.)
+TEST(SolveSteeringTest, AnOverestimatingFirstIterateDoesNotStopAFeasibleSolve) {
+  Case c = StageTwoCase();
+  const SteeringSolution full = Solve(c);
+  ASSERT_EQ(full.status, SolveStatus::kConverged);
+  // Half a second of spare burn: less than the first iterate's overestimate.
+  SteeringSolverOptions probe;
+  probe.max_iterations = 1;
+  c.burnout_time = c.t + full.parameters.t_go + 0.5;
+  const SteeringSolution tight_first = Solve(c, {}, probe);
+  EXPECT_EQ(tight_first.status, SolveStatus::kInsufficientPropellant)
+      << "the first iterate should need more than the converged burn plus 0.5 s";
+  const SteeringSolution tight = Solve(c);
+  ASSERT_EQ(tight.status, SolveStatus::kConverged);
+  EXPECT_NEAR(tight.parameters.t_go, full.parameters.t_go, 1e-9);
+  // One second short of the converged burn: insufficient at the end, previous kept.
+  c.burnout_time = c.t + full.parameters.t_go - 1.0;
+  const SteeringParameters previous = SomeValidParameters();
+  const SteeringSolution short_burn = Solve(c, previous);
+  EXPECT_EQ(short_burn.status, SolveStatus::kInsufficientPropellant);
+  ExpectSameParameters(short_burn.parameters, previous);
+}
+
 TEST(SolveSteeringTest, UnreachableAimKeepsThePreviousParameters) {
   // Stage I cannot reach a radius rate of 5 km/s with L = 5.0 km/s against gravity.
   Case c = StageOneCase();

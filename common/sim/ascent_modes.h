@@ -1,0 +1,115 @@
+#pragma once
+// The discrete side of an ascent flight, shared by the 3-DOF and 6-DOF flights: which engines
+// burn, the configuration, the steering mode with the held guidance parameters, and the commanded
+// attitude. Modes change only at the mission's events and at break times (sim/event_sequencer.h).
+//
+// Every flight state starts with p_I (3) [m], v_I (3) [m/s], mass [kg] and q_cmd (4), the
+// open-loop commanded attitude (integrated from the stage 0 rate schedule); the flights append
+// their own states after these 11.
+
+#include <Eigen/Dense>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/gnc/ascent_guidance.h"
+#include "common/gnc/open_loop_steering.h"
+#include "common/mission/mission.h"
+#include "common/sim/event_sequencer.h"
+
+namespace titan::sim {
+
+//! Indices of the state entries every flight shares.
+inline constexpr int kPositionIndex = 0;
+inline constexpr int kVelocityIndex = 3;
+inline constexpr int kMassIndex = 6;
+inline constexpr int kCommandQuaternionIndex = 7;
+inline constexpr int kCommonStateSize = 11;
+
+//! How the attitude command is formed.
+enum class Steering { kOpenLoop, kStage1, kHold, kStage2 };
+
+//! The mission's events as sequencer specs, plus "liftoff" (thrust exceeds weight, condition
+//! "liftoff") and the terminal safeguard "stage2_depletion". Conditions the flight must provide:
+//! liftoff, max_q, axial_acceleration, heating, stage1_propellant, stage2_cutoff,
+//! stage2_propellant. Sets *staging_threshold [m/s^2] and *heating_threshold [W/m^2].
+std::vector<EventSpec> MissionEventSpecs(const mission::Mission& mission, double* staging_threshold,
+                                         double* heating_threshold);
+
+class AscentModes {
+ public:
+  AscentModes(const mission::Mission& mission, const gnc::AscentGuidanceOptions& guidance);
+
+  //! The conditions that depend on the state alone: stage1_propellant, stage2_propellant,
+  //! stage2_cutoff. False for the others.
+  bool IsStateCondition(std::string_view name) const;
+  double StateCondition(std::string_view name, double t, const Eigen::VectorXd& x) const;
+
+  //! Applies a mission event: mode changes and mass jumps (jettisons) on x.
+  void OnEvent(std::string_view name, double t, Eigen::VectorXd& x);
+  //! Break times in (t, t_max]: the rate schedule's segment ends, the SRM spline's knots while
+  //! the SRMs burn, the next guidance cycle while guidance steers.
+  std::vector<double> BreakTimes(double t, double t_max) const;
+  //! At a break time: the phase time advances and guidance cycles.
+  void OnBreakTime(double t, const Eigen::VectorXd& x);
+
+  //! The commanded attitude R_IB at (t, x): the open-loop q_cmd in stage 0, otherwise the
+  //! guidance (or held) thrust direction as x_B with z_B towards the local down direction.
+  Eigen::Matrix3d CommandAttitude(double t, const Eigen::VectorXd& x) const;
+  //! The open-loop commanded body rate [rad/s] (zero unless steering is open loop): the rate
+  //! q_cmd is integrated with.
+  Eigen::Vector3d OpenLoopRate(double t) const;
+  //! The angular velocity of CommandAttitude in its own axes [rad/s] (the autopilot's rate
+  //! feed-forward): the open-loop rate in stage 0; under guidance the turn of the thrust
+  //! direction u, u x du/dt (du/dt by a central difference over +-1e-3 s of the smooth law),
+  //! without the slow roll of z_B with the local vertical; zero while the direction is held.
+  Eigen::Vector3d CommandRate(double t, const Eigen::VectorXd& x) const;
+
+  //! Initial common state at t0 on the pad (moving with the Earth), the rest of x untouched;
+  //! x must have at least kCommonStateSize entries.
+  void SetInitialState(double t0, Eigen::VectorXd& x) const;
+  double EarthAngle(double t) const;  //!< [rad]
+  //! Stage II mass when its engines starve: dry mass, payload and the trapped residual.
+  double Stage2DepletionMass() const;
+
+  bool on_pad() const { return on_pad_; }
+  bool srm_burning() const { return srm_burning_; }
+  bool stage_burning(int stage) const { return stage == 0 ? stage1_burning_ : stage2_burning_; }
+  double srm_ignition() const { return srm_ignition_; }  //!< [s]
+  double phase_time() const { return phase_time_; }      //!< [s] last break time or event
+  vehicle::Configuration configuration() const { return configuration_; }
+  Steering steering() const { return steering_; }
+  bool in_stage0() const { return configuration_ == vehicle::Configuration::kStage0; }
+  double cutoff_mass() const { return cutoff_mass_; }
+  const std::string& guidance_failure() const { return guidance_failure_; }
+  const mission::Mission& mission() const { return mission_; }
+  const vehicle::Vehicle& vehicle() const { return vehicle_; }
+
+ private:
+  void RunGuidance(double t, const Eigen::VectorXd& x);
+
+  const mission::Mission& mission_;
+  const vehicle::Vehicle& vehicle_;
+  gnc::AscentGuidance guidance_;
+  gnc::OpenLoopSchedule schedule_;
+  std::vector<double> schedule_breaks_;  // the schedule's segment boundaries [s]
+  gnc::StageAim stage1_aim_;
+  gnc::StageAim stage2_aim_;
+
+  bool on_pad_ = true;
+  bool srm_burning_ = false;
+  bool stage1_burning_ = false;
+  bool stage2_burning_ = false;
+  double srm_ignition_ = 0.0;
+  double stage1_ignition_ = 0.0;
+  double phase_time_;
+  double first_cycle_ = 0.0;
+  vehicle::Configuration configuration_ = vehicle::Configuration::kStage0;
+  Steering steering_ = Steering::kOpenLoop;
+  gnc::SteeringParameters held_;
+  Eigen::Vector3d hold_direction_ = Eigen::Vector3d::UnitX();
+  double cutoff_mass_ = 0.0;
+  std::string guidance_failure_;
+};
+
+}  // namespace titan::sim
