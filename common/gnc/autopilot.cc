@@ -12,7 +12,8 @@ namespace {
 
 bool AllFinite(const AutopilotGains& g) {
   for (const auto& c : g.channel) {
-    for (double v : {c.attitude, c.rate, c.acceleration, c.lateral, c.integral}) {
+    for (double v :
+         {c.attitude, c.attitude_integral, c.rate, c.acceleration, c.lateral, c.integral}) {
       if (!std::isfinite(v)) return false;
     }
   }
@@ -21,8 +22,9 @@ bool AllFinite(const AutopilotGains& g) {
 
 ChannelGains Blend(const ChannelGains& a, const ChannelGains& b, double u) {
   auto mix = [u](double x, double y) { return x + u * (y - x); };
-  return {mix(a.attitude, b.attitude), mix(a.rate, b.rate), mix(a.acceleration, b.acceleration),
-          mix(a.lateral, b.lateral), mix(a.integral, b.integral)};
+  return {mix(a.attitude, b.attitude), mix(a.attitude_integral, b.attitude_integral),
+          mix(a.rate, b.rate),         mix(a.acceleration, b.acceleration),
+          mix(a.lateral, b.lateral),   mix(a.integral, b.integral)};
 }
 
 }  // namespace

@@ -4,10 +4,12 @@
 // Z_B) it commands a control deflection c [rad] whose positive sense produces a positive moment
 // about that axis (docs/models.md, TVC conventions):
 //
-//   c = K_a e - K_r (w - w_cmd) - K_w w' - r(t) K_n (n + K_i xi)
+//   c = K_a e + K_e z - K_r (w - w_cmd) - K_w w' - r(t) K_n (n + K_i xi)
 //
 // e: attitude error (the rotation from the body to the commanded attitude, in body axes, as
-// sin(angle) * axis); w - w_cmd: body rate error; w': body angular acceleration, which depends on
+// sin(angle) * axis); z its integral (z' = e where K_e is non-zero, reset when the phase or the
+// steering mode changes), which removes the steady error a cg offset's moment would leave;
+// w - w_cmd: body rate error; w': body angular acceleration, which depends on
 // c itself (the algebraic loop the flight solves exactly before clamping); n: lateral specific
 // force of the channel (pitch: -a_z, yaw: +a_y; positive when the nose is above / right of the
 // air flow), and xi its pseudo integral, xi' = r(t) n - leak * xi; r(t) the load-relief ramp
@@ -21,11 +23,12 @@ namespace titan::gnc {
 
 //! Gains of one channel.
 struct ChannelGains {
-  double attitude = 0.0;      //!< K_a [rad/rad]
-  double rate = 0.0;          //!< K_r [s]
-  double acceleration = 0.0;  //!< K_w [s^2]
-  double lateral = 0.0;       //!< K_n [rad per m/s^2] (load relief)
-  double integral = 0.0;      //!< K_i [1/s], weight of the pseudo integral
+  double attitude = 0.0;           //!< K_a [rad/rad]
+  double attitude_integral = 0.0;  //!< K_e [1/s] on the integral of the attitude error
+  double rate = 0.0;               //!< K_r [s]
+  double acceleration = 0.0;       //!< K_w [s^2]
+  double lateral = 0.0;            //!< K_n [rad per m/s^2] (load relief)
+  double integral = 0.0;           //!< K_i [1/s], weight of the pseudo integral
 };
 
 //! Channels in the order roll, pitch, yaw.

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "common/dynamics/air_data.h"
@@ -22,16 +23,21 @@ namespace env = titan::environment;
 using mission::EventId;
 using vehicle::Configuration;
 
-constexpr int kAttitudeIndex = 11;  // q_IB (4)
-constexpr int kRateIndex = 15;      // w_IB_B (3)
-constexpr int kIntegralIndex = 18;  // pseudo integrals, pitch and yaw (2)
-constexpr int kStateSize = 20;
+constexpr int kAttitudeIndex = 11;          // q_IB (4)
+constexpr int kRateIndex = 15;              // w_IB_B (3)
+constexpr int kIntegralIndex = 18;          // pseudo integrals, pitch and yaw (2)
+constexpr int kAttitudeIntegralIndex = 20;  // integral of the attitude error (3)
+constexpr int kStateSize = 23;
 
 // Pseudo-integral leak [1/s]: xi' = r n - leak xi, so xi follows the low-frequency part of the
 // lateral specific force (time constant 5 s) and decays after load relief.
 constexpr double kIntegralLeak = 0.2;
 // Load relief ramps in over this long after its start and out before its end [s].
 constexpr double kLoadReliefRamp = 5.0;
+// The attitude error the law acts on is limited to this angle (direction kept): a large command
+// change (a guidance hand-over) is then flown at about K_a e_max / K_r (a few deg/s) instead of
+// saturating the TVC into a limit cycle, and the attitude-error integral holds meanwhile.
+constexpr double kMaxAttitudeError = 5.0 * std::numbers::pi / 180.0;  // [rad]
 // A roll command of 1 rad asks the roll-control jets for their full torque.
 constexpr double kRollJetFullCommand = 1.0;  // [rad]
 
@@ -217,7 +223,13 @@ class Flight6Dof final : public HybridSystem {
   void OnEvent(std::string_view name, double t, Eigen::VectorXd& x) override {
     InvalidateCache();
     if (name == "max_q") max_q_at_event_ = CachedEvaluate(t, x).air.dynamic_pressure;
+    const gnc::AutopilotPhase phase = PhaseOf(modes_);
+    const Steering steering = modes_.steering();
     modes_.OnEvent(name, t, x);
+    // A new plant or a new kind of command: the attitude-error integral starts again.
+    if (PhaseOf(modes_) != phase || modes_.steering() != steering) {
+      x.segment<3>(kAttitudeIntegralIndex).setZero();
+    }
     InvalidateCache();
   }
 
@@ -303,6 +315,7 @@ class Flight6Dof final : public HybridSystem {
     const Eigen::Vector4d q = x.segment<4>(kAttitudeIndex);
     const Eigen::Vector3d w = x.segment<3>(kRateIndex);
     const Eigen::Vector2d xi = x.segment<2>(kIntegralIndex);
+    const Eigen::Vector3d attitude_integral = x.segment<3>(kAttitudeIntegralIndex);
     const Eigen::Vector3d w_E = env::EarthAngularVelocity();
     e.R_IB = math::RotationMatrix(q.normalized());
     e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
@@ -335,14 +348,37 @@ class Flight6Dof final : public HybridSystem {
     const Eigen::Matrix3d Re = e.R_IB.transpose() * R_cmd;
     e.attitude_error =
         0.5 * Eigen::Vector3d(Re(2, 1) - Re(1, 2), Re(0, 2) - Re(2, 0), Re(1, 0) - Re(0, 1));
+    if (modes_.steering() != Steering::kOpenLoop && engines.thrust > 0.0) {
+      // Guidance commands a thrust direction. In trim the thrust line passes through the cg
+      // (no moment), so it is that line, from the thrust-weighted mean thrust point to the cg,
+      // not X_B, that must point along the command: the pitch and yaw errors are measured from
+      // it (a lateral cg offset would otherwise leave the thrust off the command by its trim
+      // deflection).
+      Eigen::Vector3d mean_point = Eigen::Vector3d::Zero();
+      for (int k = 0; k < engines.count; ++k) {
+        const auto& eng = engines.engine[static_cast<std::size_t>(k)];
+        mean_point += eng.thrust * eng.point_B;
+      }
+      mean_point /= engines.thrust;
+      const Eigen::Vector3d trim_line = (mp.cg_B - mean_point).normalized();
+      const Eigen::Vector3d off = trim_line.cross(Re.col(0));
+      e.attitude_error.y() = off.y();
+      e.attitude_error.z() = off.z();
+    }
+    const double error_angle = e.attitude_error.norm();
+    const bool error_limited = error_angle > kMaxAttitudeError;
+    const Eigen::Vector3d error =
+        error_limited ? Eigen::Vector3d(e.attitude_error * (kMaxAttitudeError / error_angle))
+                      : e.attitude_error;
     const Eigen::Vector3d rate_error = w - Re * modes_.CommandRate(t, x);
     const gnc::AutopilotGains gains = autopilot_.At(PhaseOf(modes_), t);
     const double relief =
         gnc::LoadReliefRamp(t, load_relief_start_, load_relief_end_, kLoadReliefRamp);
-    Eigen::Vector3d Ka, Kr, Kw, Kn, Ki;
+    Eigen::Vector3d Ka, Ke, Kr, Kw, Kn, Ki;
     for (int c = 0; c < 3; ++c) {
       const auto& ch = gains.channel[static_cast<std::size_t>(c)];
       Ka[c] = ch.attitude;
+      Ke[c] = ch.attitude_integral;
       Kr[c] = ch.rate;
       Kw[c] = ch.acceleration;
       Kn[c] = c == gnc::kRoll ? 0.0 : relief * ch.lateral;
@@ -367,7 +403,8 @@ class Flight6Dof final : public HybridSystem {
       const ThrustLoads th = ThrustAt(engines, mp.cg_B, c, false);
       const Eigen::Vector3d wdot = inertia_llt.solve(base_moment + th.moment_B);
       const Eigen::Vector3d n = lateral(aero.force_B + th.force_B);
-      const Eigen::Vector3d law = Ka.cwiseProduct(e.attitude_error) - Kr.cwiseProduct(rate_error) -
+      const Eigen::Vector3d law = Ka.cwiseProduct(error) +
+                                  Ke.cwiseProduct(attitude_integral) - Kr.cwiseProduct(rate_error) -
                                   Kw.cwiseProduct(wdot) - Kn.cwiseProduct(n + Ki.cwiseProduct(xi3));
       const Eigen::Vector3d residual = c - law;
       const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
@@ -396,6 +433,9 @@ class Flight6Dof final : public HybridSystem {
     const double r = relief;
     e.xdot[kIntegralIndex] = r * n[gnc::kPitch] - kIntegralLeak * xi[0];
     e.xdot[kIntegralIndex + 1] = r * n[gnc::kYaw] - kIntegralLeak * xi[1];
+    for (int c = 0; c < 3; ++c) {
+      if (Ke[c] != 0.0 && !error_limited) e.xdot[kAttitudeIntegralIndex + c] = error[c];
+    }
     return e;
   }
 
@@ -424,6 +464,8 @@ class Flight6Dof final : public HybridSystem {
 constexpr double kPitchYawNaturalFrequency = 1.5;  // [rad/s]
 constexpr double kRollNaturalFrequency = 1.0;      // [rad/s]
 constexpr double kDamping = 0.7;
+// Under closed-loop guidance a real pole at -p joins the pair (attitude-error integral).
+constexpr double kIntegralPole = 0.3;  // [rad/s]
 
 }  // namespace
 
@@ -482,17 +524,19 @@ ChannelPlants LinearisedPlant(const mission::Mission& mission, const FlightSampl
 gnc::AutopilotSchedule DesignAutopilot(const mission::Mission& mission,
                                        const FlightOptions& options) {
   const environment::WindProfile* calm = nullptr;
+  // The reference need not reach the orbit (controls far from nominal may not): its flight
+  // conditions up to where it ends serve, as long as it staged into stage II.
   const FlightResult reference = Fly3Dof(mission, calm, options, true);
-  if (!reference.completed) {
-    throw std::invalid_argument("DesignAutopilot: the calm 3-DOF reference flight failed: " +
-                                reference.message);
-  }
   auto event_time = [&](const char* name) {
     for (const auto& e : reference.events) {
       if (e.name == name) return e.t;
     }
-    throw std::invalid_argument(std::string("DesignAutopilot: the reference flight has no event ") +
-                                name);
+    if (std::string_view(name) == "stage2_shutdown" && !reference.history.empty()) {
+      return reference.history.back().t;
+    }
+    throw std::invalid_argument(
+        std::string("DesignAutopilot: the calm 3-DOF reference flight has no event ") + name +
+        (reference.completed ? "" : " (it failed: " + reference.message + ")"));
   };
   const double srm_ignition = event_time("srm_ignition");
   const double stage1_ignition = event_time("stage1_ignition");
@@ -555,10 +599,14 @@ gnc::AutopilotSchedule DesignAutopilot(const mission::Mission& mission,
         if (!(plant.mu_delta > 0.0)) continue;  // no authority: the channel stays open
         const double wn = c == gnc::kRoll ? kRollNaturalFrequency : kPitchYawNaturalFrequency;
         auto& ch = g.channel[static_cast<std::size_t>(c)];
-        // theta'' = mu_alpha theta + mu_delta (K_a e - K_r theta'): characteristic polynomial
-        // s^2 + mu_delta K_r s + (mu_delta K_a - mu_alpha) = s^2 + 2 zeta w_n s + w_n^2.
-        ch.attitude = (wn * wn + plant.mu_alpha) / plant.mu_delta;
-        ch.rate = 2.0 * kDamping * wn / plant.mu_delta;
+        // theta'' = mu_alpha theta + mu_delta (K_a e + K_e z - K_r theta'), z' = e: with the
+        // integral, s^3 + mu_delta K_r s^2 + (mu_delta K_a - mu_alpha) s + mu_delta K_e =
+        // (s^2 + 2 zeta w_n s + w_n^2)(s + p); without it (p = 0) the pair alone.
+        const bool integral = p == AutopilotPhase::kStage1 || p == AutopilotPhase::kStage2;
+        const double pole = integral ? kIntegralPole : 0.0;
+        ch.attitude = (wn * wn + 2.0 * kDamping * wn * pole + plant.mu_alpha) / plant.mu_delta;
+        ch.rate = (2.0 * kDamping * wn + pole) / plant.mu_delta;
+        ch.attitude_integral = wn * wn * pole / plant.mu_delta;
       }
       gains.push_back(g);
     }

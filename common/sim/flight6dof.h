@@ -6,9 +6,9 @@
 // engine, and the analog autopilot (gnc/autopilot.h) that steers the attitude to the guidance
 // command, with load relief from the lateral accelerometers.
 //
-// State x (20): p_I (3) [m], v_I (3) [m/s], mass [kg], q_cmd (4) (the open-loop commanded
+// State x (23): p_I (3) [m], v_I (3) [m/s], mass [kg], q_cmd (4) (the open-loop commanded
 // attitude, as in 3-DOF), q_IB (4), w_IB_B (3) [rad/s], and the pitch and yaw pseudo integrals
-// of the lateral specific force (2) [m/s].
+// of the lateral specific force (2) [m/s], the integral of the attitude error (3) [rad s].
 
 #include <array>
 

@@ -18,8 +18,11 @@ top = build + "/client/titan-top"
 root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def simulate(*args):
-    run = subprocess.run([top, "simulate", "--json", *args], capture_output=True, text=True)
+def simulate(*args, model="3dof"):
+    run = subprocess.run([top, "simulate", "--json", "--model", model, *args],
+                         capture_output=True, text=True)
+    if not run.stdout:
+        sys.exit("titan-top simulate %s failed: %s" % (" ".join(args), run.stderr))
     return json.loads(run.stdout)
 
 
@@ -68,20 +71,16 @@ scan_rows = []
 for kick, rates, accels in SCAN:
     d = edited_mission(kick, rates, accels)
     hist = os.path.join(d, "history.csv")
-    r = simulate("--mission", d, "--history", hist)
+    r = simulate("--mission", d, "--history", hist, model="6dof")
     e = {x["name"]: x["time_s"] for x in r["events"]}
     rows = list(csv.DictReader(open(hist)))
-    h131 = next(float(x["altitude_m"]) for x in rows if float(x["time_s"]) >= 131.0)
+    at131 = next(x for x in rows if float(x["time_s"]) >= 131.4)
+    reached = r["status"] == "SIMULATED"
     scan_rows.append((-kick, e["max_q"], r["max_q_psf"], r["max_qalpha_psf_deg"],
-                      e["fairing_separation"], h131 / 1000.0))
+                      e.get("fairing_separation", float("nan")),
+                      float(at131["altitude_m"]) / 1000.0, float(at131["pitch_error_deg"]),
+                      "%.0f lb" % r["margin_lb"] if reached else "does not reach orbit"))
     shutil.rmtree(d)
-fair = []
-for aim in ((6530000, 100), (6520000, 60), (6510000, 40), (6500000, 20), (6540000, 0)):
-    d = edited_mission(*SCAN[1], aim=aim)
-    r = simulate("--mission", d)
-    fair.append({x["name"]: x["time_s"] for x in r["events"]}["fairing_separation"])
-    shutil.rmtree(d)
-aim_range = (min(fair), max(fair))
 ef = {e["name"]: e["time_s"] for e in f["events"]}
 paper = [
     ("go_inertial", "Go-inertial", -4.0), ("srm_ignition", "SRM ignition", 0.0),
@@ -152,49 +151,48 @@ for name, r in (("RKL3 1.0 s", one), ("RKL3 0.5 s", c), ("RKL3 0.25 s", quarter)
 L += ["", "RKL3 at 0.5 s against CVODES: %.3f lb of margin and %.4f s of cutoff time apart (goal: 1 lb"
       % (c["margin_lb"] - cv["margin_lb"], ev["stage2_shutdown"] - ecv["stage2_shutdown"]),
       "and 0.01 s; guarded by the unit test Flight3Dof.HalfSecondRkl3AgreesWithTheCvodesReference).",
-      "", "## Convergence of the margin with the step (check)", "",
-      "Where the break points lie closer together than the step (the SRM build-up and tail-off)",
-      "the steps are set by the knots alone, so that part of the discrete flight does not change",
-      "with the nominal step; the rest converges with the method's order. The margin then behaves",
-      "as m(h) = m0 + C h^3, and the differences of successive halvings shrink eightfold:", "",
-      "| wind | m(0.5 s), lb | m(0.25 s), lb | m(0.125 s), lb | m(0.5) - m(0.25) | m(0.25) - m(0.125) | observed order |",
-      "|---|---|---|---|---|---|---|"]
-
-
-def order_row(name, a, b, c3):
-    d1 = a["margin_lb"] - b["margin_lb"]
-    d2 = b["margin_lb"] - c3["margin_lb"]
-    return "| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f |" % (
-        name, a["margin_lb"], b["margin_lb"], c3["margin_lb"], d1, d2, math.log2(d1 / d2))
-
-
-L += [order_row("calm", c, quarter, eighth), order_row("severe", w_half, w_quarter, w_eighth),
-      "", "The unit test Flight3Dof.Rkl3MarginConvergesAtThirdOrder checks the order (3 +- 0.4) for",
-      "both winds and, with one quaternion-stabilisation gain for all steps, from 1 s as well. The",
-      "limit m0 lies %.3f lb from CVODES: the knot-limited part is integrated by RKL3 on the knot"
+      "", "## Convergence with the step (check)", "",
+      "The closed-loop guidance steers every flight to the same orbit, so the integration error",
+      "hardly reaches the margin:", "",
+      "| wind | m(1 s), lb | m(0.5 s), lb | m(0.25 s), lb | m(0.125 s), lb |", "|---|---|---|---|---|",
+      "| calm | %.4f | %.4f | %.4f | %.4f |" % (one["margin_lb"], c["margin_lb"], quarter["margin_lb"], eighth["margin_lb"]),
+      "| severe | - | %.4f | %.4f | %.4f |" % (w_half["margin_lb"], w_quarter["margin_lb"], w_eighth["margin_lb"]),
+      "",
+      "At this level (thousandths of a pound) the effects of second order in the step (the",
+      "guidance's re-solves, the kinks of the C1 interpolants) are as large as the method's own",
+      "error, and no order can be read from the margin. The order shows on the open-loop stage 0",
+      "flight: the unit test Flight3Dof.Rkl3ConvergesAtThirdOrder halves the step from 1 s and",
+      "measures the position at 131 s (the hand-over to guidance) converging with observed order",
+      "3.16 (calm) and 2.99 (severe), differences 0.72 m then 0.081 m (calm); it checks 3 +- 0.4.",
+      "The margins' limit lies %.3f lb from CVODES: where the SRM knots lie closer than the step"
       % (eighth["margin_lb"] - cv["margin_lb"]),
-      "intervals at every nominal step, and only steps below about 0.1 s subdivide those.",
+      "(build-up and tail-off) RKL3 integrates the knot intervals at every nominal step, and only",
+      "steps below about 0.1 s subdivide those.",
       "",
       "The norm stabilisation of the commanded quaternion has the pole -2k. Its gain defaults to",
       "k = min(1 /s, 0.5 / h) (|lambda| h <= 1), 1 /s with CVODES; with k = 1 /s fixed, a 1.5 s step",
-      "lay outside the RKL3 stability region and the flight diverged (test Flight3Dof.LongStepsStayStable).",
+      "lay outside the RKL3 stability region and the flight diverged (test",
+      "Flight3Dof.LongStepsStayStable).",
       "", "## Not calibrated: max q time and fairing separation", "",
       "max q comes at %.1f s (paper 57.5 s) and the fairing separates at %.1f s (paper 243.4 s)."
       % (ev["max_q"], ev["fairing_separation"]),
       "The calibration targets (staging, stage I and II shutdown, POI) are met; these two are not,",
-      "and the flights below show why they cannot be reached by the stage 0 pitch program or the",
-      "stage I aim with this vehicle model. Each row flies the bundled mission with a stronger",
-      "pitch-over kick over 10-25 s followed by rates and angular accelerations fitted (least",
-      "squares) to keep the angle of attack near zero over 25-131 s, stage I aim as bundled:", "",
-      "| kick, deg/s | max q time, s | max q, psf | max q-alpha, psf deg | fairing separation, s | altitude at 131 s, km |",
-      "|---|---|---|---|---|---|"]
+      "and the 6-DOF flights below show what the stage 0 pitch program does to them. Each row flies",
+      "the bundled mission (payload, stage I aim) with another pitch-over kick over 10-25 s,",
+      "followed by rates and angular accelerations fitted (least squares) to keep the angle of",
+      "attack near zero over 25-131 s; the hand-over error is the 6-DOF pitch attitude error just",
+      "after stage I guidance starts at 131 s (the jump from the open-loop attitude to the",
+      "guidance's first command):", "",
+      "| kick, deg/s | max q time, s | max q, psf | max q-alpha, psf deg | fairing separation, s | altitude at 131 s, km | hand-over pitch error, deg | margin |",
+      "|---|---|---|---|---|---|---|---|"]
 for row in scan_rows:
-    L.append("| %.2f | %.2f | %.0f | %.0f | %.1f | %.1f |" % row)
-L += ["", "Stronger kicks move max q later only slowly (it is set mainly by the SRM thrust against",
-      "the vehicle mass, and the UA1207 thrust trace is not public) and at the price of q-alpha;",
-      "the fairing's separation on the 1135 W/m^2 free-molecular criterion does not pass about",
-      "200 s. Lowering the stage I aim (radius 6500-6540 km, radius rate 0-100 m/s, kick 0.7",
-      "deg/s) moved it between %.1f and %.1f s. Reaching 243 s would need a depressed stage I" % aim_range,
-      "trajectory that this vehicle does not fly; the criterion is kept (it is physical) and the",
-      "difference is stated. The optimiser (Table 1 controls) reshapes stage 0 later."]
+    L.append("| %.2f | %.2f | %.0f | %.0f | %.1f | %.1f | %.1f | %s |" % row)
+L += ["", "The bundled program (kick 0.686 deg/s, the 0.70 row scaled by 0.98) is the one whose",
+      "hand-over is continuous: the stage I guidance then continues the stage 0 attitude, and the",
+      "margin is near its best for this payload. Stronger kicks fly lower, so max q comes later",
+      "and the fairing (1135 W/m^2 free-molecular criterion) separates later, but the guidance",
+      "must then pitch the vehicle up by tens of degrees at 131 s and the flight loses the orbit",
+      "or most of its margin; max q also depends on the SRM thrust against the vehicle mass, and",
+      "the UA1207 thrust trace is not public. The criterion is kept (it is physical) and the",
+      "differences are stated; the optimiser (Table 1 controls) reshapes stage 0 later."]
 open(out_path, "w").write("\n".join(L) + "\n")

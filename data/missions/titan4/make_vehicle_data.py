@@ -59,10 +59,10 @@ PAYLOAD_MASS = 13000.0  # [kg] payload the mass-property tables are built with (
 # [kg] CALIBRATED payload flown (3-DOF flight, calm wind, 0.5 s): stage II margin about 2,100 lb
 # (paper Table 6) with the cutoff true anomaly below; the difference from PAYLOAD_MASS is added
 # at load as a rigid body (mass_properties_reference_mass).
-PAYLOAD_FLOWN = 12830.0
+PAYLOAD_FLOWN = 15700.0
 # [deg] CALIBRATED true anomaly of the stage II cutoff on the park orbit: puts the argument of
 # perigee at POI on the paper's 84.2 deg (Table 5).
-CUTOFF_TRUE_ANOMALY = 14.95
+CUTOFF_TRUE_ANOMALY = 16.2
 
 # ---- Geometry (README.md "geometric model"); x from O_R (core centreline, stage I nozzle exit
 # plane), positive forward along X_B; y right, z down. -----------------------------------------
@@ -99,8 +99,12 @@ WGS84_A = 6378137.0
 WGS84_E2 = 6.69437999014e-3
 OMEGA_E = 7.292115e-5
 
-# Stage 0 pitch-yaw schedule: gravity-turn-like placeholders (sizing_estimate.py).
-PITCH_SEGMENTS = [(10.0, 25.0, 0.35), (25.0, 55.0, 0.16), (55.0, 85.0, 0.21), (85.0, 131.0, 0.16)]
+# Stage 0 pitch schedule (start, end, pitch-over rate [deg/s], its rate of change [deg/s^2]):
+# CALIBRATED (README.md): a 0.686 deg/s kick, then rates and angular accelerations fitted to keep
+# alpha near zero over 25-131 s, scaled so that the stage I guidance's first command continues
+# the attitude at 131 s (no jump at the hand-over).
+PITCH_SEGMENTS = [(10.0, 25.0, 0.686, 0.0), (25.0, 55.0, 0.2572, 0.011123),
+                  (55.0, 85.0, 0.4502, 0.001225), (85.0, 131.0, 0.2976, 0.000412)]
 # Stage I burnout aim placeholders (sizing_estimate.py): radius, speed, radius rate.
 S1_AIM = (6559.0e3, 4536.0, 167.0)
 
@@ -583,8 +587,8 @@ def mission_json(d):
     # On the pad +Z_B points along the pad heading (docs/models.md, conventions): the
     # pitch-over towards downrange is a NEGATIVE body pitch rate.
     segments = [{"start": q(a, "s"), "end": q(b, "s"), "pitch_rate": q(-w, "deg/s"),
-                 "pitch_acceleration_deg_s2": 0.0, "yaw_rate": q(0.0, "deg/s"),
-                 "yaw_acceleration_deg_s2": 0.0} for a, b, w in PITCH_SEGMENTS]
+                 "pitch_acceleration_deg_s2": -wdot if wdot else 0.0, "yaw_rate": q(0.0, "deg/s"),
+                 "yaw_acceleration_deg_s2": 0.0} for a, b, w, wdot in PITCH_SEGMENTS]
     return {
         "name": "Titan IV-A class to park orbit (six-DOF TOP paper, Tables 4 and 5)",
         "vehicle": "vehicle.json",

@@ -395,9 +395,10 @@ TEST(Mission, Stage0SteeringScheduleAndRollToTheFlightAzimuth) {
   for (std::size_t k = 0; k < 4; ++k) {
     EXPECT_EQ(s.segments[k].start, bounds[k]);
     EXPECT_EQ(s.segments[k].end, bounds[k + 1]);
-    // Gravity-turn-like pitch-over: a negative pitch rate with +Z_B downrange.
+    // Gravity-turn-like pitch-over: a negative pitch rate with +Z_B downrange (the kick over
+    // 10-25 s is the fastest, 0.686 deg/s).
     EXPECT_LT(s.segments[k].pitch_rate, -0.1 * kDeg);
-    EXPECT_GT(s.segments[k].pitch_rate, -0.5 * kDeg);
+    EXPECT_GT(s.segments[k].pitch_rate, -1.0 * kDeg);
   }
   // The roll turns +Z_B from the pad heading to the flight azimuth: heading change =
   // -rate * duration (the rate is printed to 1e-4 deg/s).

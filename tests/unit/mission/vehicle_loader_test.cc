@@ -202,15 +202,15 @@ TEST(VehicleValidation, ConfigurationsInOrderWithKnownAxes) {
 
 TEST(VehicleValidation, MassTableMustCoverTheConfigurationAfterThePayloadCorrection) {
   TempMission t;
-  // Tables built for a 40 t payload but flying 12.83 t: stage II would be queried above its
+  // Tables built for a 40 t payload but flying 15.7 t: stage II would be queried above its
   // table.
   t.EditVehicle([](util::Json& j) {
     j["payload"]["mass_properties_reference_mass"] = Quantity(40000.0, "kg");
   });
   EXPECT_THAT(t.LoadError(),
               HasSubstr("vehicle.json: configurations[0].mass_properties.table: covers [319000, "
-                        "859000] kg but the configuration flies from 858830 kg down to 328830 kg "
-                        "(queried at mass minus the payload correction of -27170 kg)"));
+                        "859000] kg but the configuration flies from 861700 kg down to 331700 kg "
+                        "(queried at mass minus the payload correction of -24300 kg)"));
 }
 
 // ---- SRM table and fit ------------------------------------------------------------------------
