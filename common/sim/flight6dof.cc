@@ -403,9 +403,9 @@ class Flight6Dof final : public HybridSystem {
       const ThrustLoads th = ThrustAt(engines, mp.cg_B, c, false);
       const Eigen::Vector3d wdot = inertia_llt.solve(base_moment + th.moment_B);
       const Eigen::Vector3d n = lateral(aero.force_B + th.force_B);
-      const Eigen::Vector3d law = Ka.cwiseProduct(error) +
-                                  Ke.cwiseProduct(attitude_integral) - Kr.cwiseProduct(rate_error) -
-                                  Kw.cwiseProduct(wdot) - Kn.cwiseProduct(n + Ki.cwiseProduct(xi3));
+      const Eigen::Vector3d law = Ka.cwiseProduct(error) + Ke.cwiseProduct(attitude_integral) -
+                                  Kr.cwiseProduct(rate_error) - Kw.cwiseProduct(wdot) -
+                                  Kn.cwiseProduct(n + Ki.cwiseProduct(xi3));
       const Eigen::Vector3d residual = c - law;
       const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
                                 Kw.asDiagonal() * inertia_llt.solve(th.d_moment_dc) +
@@ -461,7 +461,7 @@ class Flight6Dof final : public HybridSystem {
 
 // The closed-loop pole pattern of the design: a pair at natural frequency w_n with damping
 // zeta per channel, |lambda| = w_n, so |lambda| h = w_n h <= 1 for h = 0.5 s when w_n <= 2.
-constexpr double kPitchYawNaturalFrequency = 1.5;  // [rad/s]
+constexpr double kPitchYawNaturalFrequency = 1.0;  // [rad/s]
 constexpr double kRollNaturalFrequency = 1.0;      // [rad/s]
 constexpr double kDamping = 0.7;
 // Under closed-loop guidance a real pole at -p joins the pair (attitude-error integral).
