@@ -99,6 +99,9 @@ void PrintDesign(const std::string& name, const AxisDesign& d) {
       d.phase_margin_deg, d.crossover_rad_s, d.wind_alpha_gain);
 }
 
+// Amplification of one step of any 3-stage 3rd-order Runge-Kutta method on y' = lambda y.
+Complex Rk3Amplification(Complex z) { return 1.0 + z + z * z / 2.0 + z * z * z / 6.0; }
+
 // Checks a design that should meet the default spec.
 void ExpectMeetsSpec(const std::string& name, const AxisPlant& plant, const AxisDesign& d,
                      const AxisDesignSpec& spec) {
@@ -122,7 +125,17 @@ void ExpectMeetsSpec(const std::string& name, const AxisPlant& plant, const Axis
     }
   }
   EXPECT_EQ(pair, 2);
+  // Every pole is inside the stability region of the flight's 3rd-order Runge-Kutta method:
+  // amplification |1 + z + z^2/2 + z^3/6| < 1 per step, z = lambda h.
+  for (Eigen::Index i = 0; i < d.closed_loop_poles.size(); ++i) {
+    EXPECT_LT(std::abs(Rk3Amplification(d.closed_loop_poles(i) * spec.step)), 1.0);
+  }
   EXPECT_EQ(d.closed_loop_poles.size(), plant.AlphaDecoupled() ? 2 : 3);
+  // The k_acceleration rule: the algebraic loop gain is the spec's (1: no feedthrough).
+  EXPECT_NEAR(1.0 + d.gains.k_acceleration * plant.mu_delta + d.gains.k_lateral * plant.z_delta,
+              spec.algebraic_loop_gain, 1e-12);
+  EXPECT_NEAR(LoopTransfer(plant, d.gains, Complex(0.0, 1e9)).real(),
+              spec.algebraic_loop_gain - 1.0, 1e-6);
   EXPECT_GE(d.lower_gain_margin_db, spec.min_gain_margin_db);
   EXPECT_GE(d.upper_gain_margin_db, spec.min_gain_margin_db);
   EXPECT_GE(d.phase_margin_deg, spec.min_phase_margin_deg);
@@ -156,8 +169,29 @@ TEST(AutopilotDesign, DesignedPolesWithinLimitAndMarginsMeetSpecOverRepresentati
     worst_lower = std::min(worst_lower, d.lower_gain_margin_db);
     worst_phase = std::min(worst_phase, d.phase_margin_deg);
   }
+  // The pattern follows the spec: a 0.25 s step doubles the limit, other damping and
+  // algebraic loop gain are placed as asked.
+  AxisDesignSpec other;
+  other.step = 0.25;
+  other.attitude_damping = 0.8;
+  other.algebraic_loop_gain = 1.3;
+  for (bool on : {false, true}) {
+    other.load_relief = on;
+    const AxisPlant mid{1.0, 2.0, 40.0, -25.0, 400.0};
+    ExpectMeetsSpec(on ? "0.25 s step, load relief" : "0.25 s step", mid, DesignAxis(mid, other),
+                    other);
+  }
   std::printf("[ measure ] over %zu plants: worst lower gain margin %.2f dB, worst PM %.2f deg\n",
               MaxQPlants().size() + OtherPlants().size(), worst_lower, worst_phase);
+  // One 0.5 s step of the attitude pair (z = lambda h on the pole limit, damping 0.7) against
+  // the exact exp(z).
+  const Complex z = std::polar(spec.pole_step_product, kPi - std::acos(spec.attitude_damping));
+  const Complex rk3 = Rk3Amplification(z);
+  std::printf(
+      "[ measure ] attitude pair z = lambda h = %.4f%+.4fj: RK3 step |R| %.4f arg %.2f deg, "
+      "exact |exp(z)| %.4f arg %.2f deg\n",
+      z.real(), z.imag(), std::abs(rk3), std::arg(rk3) * 180.0 / kPi, std::abs(std::exp(z)),
+      std::arg(std::exp(z)) * 180.0 / kPi);
   // Representative lines for docs/models-autopilot.md.
   const AxisPlant worst{1.5, 1.0, 60.0, -25.0, 400.0};
   PrintDesign("max q mu_a 1.5 mu_d 1 z_a 60", DesignAxis(worst, spec));
