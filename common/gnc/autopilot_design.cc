@@ -29,7 +29,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kLogMinFrequency = -5.0;
 constexpr double kLogMaxFrequency = 5.0;
 constexpr int kPointsPerDecade = 400;
-// Bisection steps on log10(w) refining a crossing: 1e-15 of a grid cell.
+// Bisection steps on log10(w) refining a crossing: 60 halvings of a grid cell reach the
+// rounding of log10(w).
 constexpr int kBisectionSteps = 60;
 // Largest change of arg(1 + L) [rad] between two samples of the Nyquist contour before the
 // interval is split, and the deepest split.
@@ -529,26 +530,31 @@ AxisDesign DesignAxis(const AxisPlant& plant, const AxisDesignSpec& spec) {
                       "than the divergence it must stop");
   }
   AxisDesign design;
-  double path_pole = 0.0;
+  double path_pole = 0.0;  // -r of the pattern; the eigenvalues are checked by Verify
   if (!SolvePlacement(plant, spec, false, 0.0, &design.gains, &path_pole)) {
     reasons.push_back("the pole-placement equations are singular for this plant");
-    design.why_not = reasons.back();
-    for (std::size_t i = 0; i + 1 < reasons.size(); ++i) {
-      design.why_not = reasons[i] + "; " + design.why_not;
+    for (const std::string& reason : reasons) {
+      design.why_not += (design.why_not.empty() ? "" : "; ") + reason;
     }
     design.meets_spec = false;
     return design;
   }
   if (spec.load_relief) {
     const double ve = plant.mu_delta * plant.z_alpha - plant.mu_alpha * plant.z_delta;
-    const double attitude_only = QuasiSteadyWindAlphaGain(plant, design.gains);
-    const double target = (1.0 - spec.load_relief_fraction) * attitude_only;
+    const double stiffness = design.gains.k_attitude * plant.mu_delta - plant.mu_alpha;
     AxisGains relief;
-    if (ve == 0.0) {
+    if (stiffness == 0.0) {
+      reasons.push_back(
+          "the attitude-only design has no quasi-steady wind response (k_attitude mu_delta = "
+          "mu_alpha), so no load-relief target (attitude-only gains returned)");
+    } else if (ve == 0.0) {
       reasons.push_back(
           "load relief needs a lateral acceleration that senses alpha: z_alpha mu_delta - "
           "z_delta mu_alpha = 0 (attitude-only gains returned)");
-    } else if (!SolvePlacement(plant, spec, true, -target, &relief, &path_pole)) {
+    } else if (!SolvePlacement(plant, spec, true,
+                               (1.0 - spec.load_relief_fraction) * design.gains.k_attitude *
+                                   plant.mu_delta / stiffness,
+                               &relief, &path_pole)) {
       reasons.push_back(
           "the load-relief pole-placement equations are singular (attitude-only gains "
           "returned)");

@@ -206,7 +206,7 @@ TEST(AutopilotDesign, DesignedPolesWithinLimitAndMarginsMeetSpecOverRepresentati
 // The lower gain margin is where a closed-loop pole crosses the imaginary axis: at the
 // computed factor a pole lies on the axis at the phase-crossover frequency, just below it the
 // loop is unstable and just above stable. The tolerance 1e-3 relative is far above the
-// bisection's resolution (1e-15 of a grid cell) and far below the change of the pole over the
+// bisection's resolution (rounding of log10 w) and far below the change of the pole over the
 // 1 % steps checked on either side.
 void ExpectLowerMarginOnAxis(const std::string& name, const AxisPlant& plant,
                              const AxisGains& gains) {
