@@ -23,7 +23,10 @@ constexpr const char* kUsage =
     "  atmosphere   Print the US Standard Atmosphere 1976 along an altitude grid, with the\n"
     "               fast curve fit beside it and the fit's measured error.\n"
     "  simulate     Fly the bundled Titan IV mission (or --mission DIR) with a wind profile:\n"
-    "               event table, injection conditions, margin and loads (--json for JSON).\n"
+    "               event table, injection conditions, margin and loads (--json for JSON);\n"
+    "               6-DOF by default, --model 3dof for the point-mass flight.\n"
+    "  autopilot    Design the autopilot's gain schedule along the calm flight and print\n"
+    "               every design point: plants, gains, poles and stability margins.\n"
     "\n"
     "Run 'titan-top COMMAND --help' for a command's options.\n"
     "Exit codes: 0 success, 1 the job failed (e.g. a flight that did not reach orbit),\n"
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
     if (command == "fit-report") return titan::client::RunFitReport(argc, argv);
     if (command == "atmosphere") return titan::client::RunAtmosphere(argc, argv);
     if (command == "simulate") return titan::client::RunSimulate(argc, argv);
+    if (command == "autopilot") return titan::client::RunAutopilot(argc, argv);
     std::cerr << "titan-top: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const std::invalid_argument& e) {

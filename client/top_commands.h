@@ -9,5 +9,6 @@ inline constexpr const char* kVersion = TITAN_VERSION;
 int RunFitReport(int argc, const char* const* argv);
 int RunAtmosphere(int argc, const char* const* argv);
 int RunSimulate(int argc, const char* const* argv);
+int RunAutopilot(int argc, const char* const* argv);
 
 }  // namespace titan::client

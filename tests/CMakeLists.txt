@@ -35,6 +35,18 @@ endif()
 # The engine's main job: a whole flight of the bundled mission, as JSON.
 add_test(NAME titan_top_simulate_json COMMAND titan-top simulate --json)
 set_tests_properties(titan_top_simulate_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"SIMULATED\"")
+add_test(NAME titan_top_simulate_defaults_to_6dof COMMAND titan-top simulate --json)
+set_tests_properties(titan_top_simulate_defaults_to_6dof PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"model\": \"6dof\"")
+add_test(NAME titan_top_simulate_3dof_json COMMAND titan-top simulate --model 3dof --json)
+set_tests_properties(titan_top_simulate_3dof_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"model\": \"3dof\"")
+add_test(NAME titan_top_simulate_rejects_unknown_model COMMAND titan-top simulate --model 4dof)
+set_tests_properties(titan_top_simulate_rejects_unknown_model PROPERTIES
+  PASS_REGULAR_EXPRESSION "option --model: '4dof' is not 6dof or 3dof")
+add_test(NAME titan_top_autopilot COMMAND titan-top autopilot)
+set_tests_properties(titan_top_autopilot PROPERTIES
+  PASS_REGULAR_EXPRESSION "design points, 0 channel designs missed the spec")
 add_test(NAME titan_top_simulate_rejects_missing_wind COMMAND titan-top simulate --wind /nonexistent.csv)
 set_tests_properties(titan_top_simulate_rejects_missing_wind PROPERTIES
   PASS_REGULAR_EXPRESSION "/nonexistent.csv: cannot open")

@@ -11,10 +11,12 @@ namespace titan::gnc {
 namespace {
 
 bool AllFinite(const AutopilotGains& g) {
-  for (const auto& c : g.channel) {
-    for (double v :
-         {c.attitude, c.attitude_integral, c.rate, c.acceleration, c.lateral, c.integral}) {
-      if (!std::isfinite(v)) return false;
+  for (const auto* set : {&g.channel, &g.relief}) {
+    for (const auto& c : *set) {
+      for (double v :
+           {c.attitude, c.attitude_integral, c.rate, c.acceleration, c.lateral, c.integral}) {
+        if (!std::isfinite(v)) return false;
+      }
     }
   }
   return true;
@@ -61,10 +63,17 @@ AutopilotGains GainTable::At(double t) const {
   const std::size_t k = static_cast<std::size_t>(it - times_.begin()) - 1;
   const double u = (t - times_[k]) / (times_[k + 1] - times_[k]);
   AutopilotGains g;
-  for (int c = 0; c < 3; ++c) {
+  for (std::size_t c = 0; c < 3; ++c) {
     g.channel[c] = Blend(gains_[k].channel[c], gains_[k + 1].channel[c], u);
+    g.relief[c] = Blend(gains_[k].relief[c], gains_[k + 1].relief[c], u);
   }
   return g;
+}
+
+std::array<ChannelGains, 3> AutopilotGains::Blend(double r) const {
+  std::array<ChannelGains, 3> out;
+  for (std::size_t c = 0; c < 3; ++c) out[c] = titan::gnc::Blend(channel[c], relief[c], r);
+  return out;
 }
 
 const char* AutopilotPhaseName(AutopilotPhase phase) {

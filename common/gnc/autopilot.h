@@ -34,9 +34,15 @@ struct ChannelGains {
 //! Channels in the order roll, pitch, yaw.
 enum AutopilotChannel : int { kRoll = 0, kPitch = 1, kYaw = 2 };
 
-//! The gains of all three channels at one time.
+//! The gains of all three channels at one time: without load relief, and the design with load
+//! relief that the flight blends in with the ramp r(t): gains = channel + r (relief - channel).
+//! Where no relief is designed, relief equals channel.
 struct AutopilotGains {
   std::array<ChannelGains, 3> channel;
+  std::array<ChannelGains, 3> relief;
+
+  //! The blend at ramp r in [0, 1].
+  std::array<ChannelGains, 3> Blend(double r) const;
 };
 
 //! Gains piecewise linear in time between break points, held constant outside them.

@@ -14,6 +14,7 @@
 #include "common/environment/gravity.h"
 #include "common/math/quaternion.h"
 #include "common/sim/ascent_modes.h"
+#include "common/sim/engine_set.h"
 
 namespace titan::sim {
 
@@ -38,73 +39,10 @@ constexpr double kLoadReliefRamp = 5.0;
 // change (a guidance hand-over) is then flown at about K_a e_max / K_r (a few deg/s) instead of
 // saturating the TVC into a limit cycle, and the attitude-error integral holds meanwhile.
 constexpr double kMaxAttitudeError = 5.0 * std::numbers::pi / 180.0;  // [rad]
-// A roll command of 1 rad asks the roll-control jets for their full torque.
-constexpr double kRollJetFullCommand = 1.0;  // [rad]
 
 // Free-molecular heating rate 0.5 rho V^3 [W/m^2] (the fairing-separation criterion).
 double HeatingRate(const dynamics::AirData& air) {
   return 0.5 * air.atmosphere.density * air.airspeed * air.airspeed * air.airspeed;
-}
-
-// One engine or motor burning now.
-struct ActiveEngine {
-  double thrust = 0.0;                                // [N]
-  Eigen::Vector3d point_B = Eigen::Vector3d::Zero();  // [m] thrust point from O_R
-  double max_deflection = 0.0;                        // [rad]
-  // Roll mixing: a roll command c_x adds roll_mix * c_x to (pitch, yaw) deflections, so that the
-  // engine's deflection gives a positive roll moment (zero for an engine on the centre line).
-  Eigen::Vector2d roll_mix = Eigen::Vector2d::Zero();
-};
-
-struct EngineSet {
-  std::array<ActiveEngine, 6> engine;
-  int count = 0;
-  double thrust = 0.0;           // [N] total
-  double flow = 0.0;             // [kg/s] total
-  double roll_jet_torque = 0.0;  // [N m] full torque of separate roll control (0: none)
-};
-
-// Roll mixing of an engine at lateral offset (y, z) from the centre line: the deflection moment
-// about X_B is T (y tan(pitch) + z tan(yaw)), so the unit roll direction is (y, z) / |(y, z)|.
-Eigen::Vector2d RollMix(const Eigen::Vector3d& point_B) {
-  const Eigen::Vector2d yz(point_B.y(), point_B.z());
-  const double r = yz.norm();
-  return r > 0.1 ? Eigen::Vector2d(yz / r) : Eigen::Vector2d::Zero();
-}
-
-EngineSet Engines(const AscentModes& modes, double t, double p_ambient) {
-  const auto& vehicle = modes.vehicle();
-  EngineSet set;
-  if (modes.srm_burning()) {
-    const auto& srm = vehicle.srm();
-    for (int k = 0; k < srm.count(); ++k) {
-      const auto f = srm.MotorThrust(k, t - modes.srm_ignition(), p_ambient);
-      ActiveEngine& e = set.engine[static_cast<std::size_t>(set.count++)];
-      e.thrust = f.thrust;
-      e.point_B = srm.motors()[static_cast<std::size_t>(k)].thrust_point_B;
-      e.max_deflection = srm.tvc().max_deflection;
-      e.roll_mix = RollMix(e.point_B);
-      set.thrust += f.thrust;
-      set.flow += f.flow;
-    }
-  }
-  for (int s = 0; s < 2; ++s) {
-    if (!modes.stage_burning(s)) continue;
-    const auto& stage = vehicle.stage(s);
-    for (const auto& engine : stage.engines) {
-      if (set.count == static_cast<int>(set.engine.size())) break;
-      const auto f = engine.Thrust(p_ambient);
-      ActiveEngine& e = set.engine[static_cast<std::size_t>(set.count++)];
-      e.thrust = f.thrust;
-      e.point_B = engine.gimbal_point_B();
-      e.max_deflection = engine.tvc().max_deflection;
-      e.roll_mix = RollMix(e.point_B);
-      set.thrust += f.thrust;
-      set.flow += f.flow;
-    }
-    set.roll_jet_torque = std::max(set.roll_jet_torque, stage.roll_control_max_torque);
-  }
-  return set;
 }
 
 gnc::AutopilotPhase PhaseOf(const AscentModes& modes) {
@@ -115,54 +53,6 @@ gnc::AutopilotPhase PhaseOf(const AscentModes& modes) {
   if (modes.stage_burning(0)) return AutopilotPhase::kStage1;
   if (modes.stage_burning(1)) return AutopilotPhase::kStage2;
   return AutopilotPhase::kCoast;
-}
-
-// Thrust force and moment about the cg for channel commands c (roll, pitch, yaw) [rad], with
-// their Jacobians d/dc; `clamp` applies every engine's deflection limit (and the roll jet's).
-struct ThrustLoads {
-  Eigen::Vector3d force_B = Eigen::Vector3d::Zero();
-  Eigen::Vector3d moment_B = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d d_force_dc = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d d_moment_dc = Eigen::Matrix3d::Zero();
-  double max_deflection = 0.0;  // [rad]
-  bool limited = false;
-};
-
-ThrustLoads ThrustAt(const EngineSet& set, const Eigen::Vector3d& cg_B, const Eigen::Vector3d& c,
-                     bool clamp) {
-  ThrustLoads out;
-  for (int k = 0; k < set.count; ++k) {
-    const ActiveEngine& e = set.engine[static_cast<std::size_t>(k)];
-    double pitch = c[gnc::kPitch] + e.roll_mix[0] * c[gnc::kRoll];
-    double yaw = c[gnc::kYaw] + e.roll_mix[1] * c[gnc::kRoll];
-    if (clamp) {
-      const double lim = e.max_deflection;
-      if (std::abs(pitch) > lim || std::abs(yaw) > lim) out.limited = true;
-      pitch = std::clamp(pitch, -lim, lim);
-      yaw = std::clamp(yaw, -lim, lim);
-    }
-    out.max_deflection = std::max({out.max_deflection, std::abs(pitch), std::abs(yaw)});
-    const auto d = dynamics::ThrustDirection({pitch, yaw});
-    const auto fm = dynamics::EngineForceMoment(e.thrust, d.direction_B, e.point_B, cg_B);
-    out.force_B += fm.force_B;
-    out.moment_B += fm.moment_B;
-    Eigen::Matrix3d dF;
-    dF.col(gnc::kRoll) = e.thrust * (e.roll_mix[0] * d.d_pitch + e.roll_mix[1] * d.d_yaw);
-    dF.col(gnc::kPitch) = e.thrust * d.d_pitch;
-    dF.col(gnc::kYaw) = e.thrust * d.d_yaw;
-    out.d_force_dc += dF;
-    out.d_moment_dc += dynamics::Skew(e.point_B - cg_B) * dF;
-  }
-  if (set.roll_jet_torque > 0.0) {
-    double u = c[gnc::kRoll] / kRollJetFullCommand;
-    if (clamp) {
-      if (std::abs(u) > 1.0) out.limited = true;
-      u = std::clamp(u, -1.0, 1.0);
-    }
-    out.moment_B.x() += set.roll_jet_torque * u;
-    out.d_moment_dc(0, gnc::kRoll) += set.roll_jet_torque / kRollJetFullCommand;
-  }
-  return out;
 }
 
 // Everything the equations of motion give at one (t, x).
@@ -319,7 +209,9 @@ class Flight6Dof final : public HybridSystem {
     const Eigen::Vector3d w_E = env::EarthAngularVelocity();
     e.R_IB = math::RotationMatrix(q.normalized());
     e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
-    const EngineSet engines = Engines(modes_, t, e.air.atmosphere.pressure);
+    const EngineSet engines =
+        ActiveEngines(vehicle_, modes_.srm_burning(), t - modes_.srm_ignition(),
+                      modes_.stage_burning(0), modes_.stage_burning(1), e.air.atmosphere.pressure);
     e.thrust = engines.thrust;
     const Eigen::Vector3d g = env::GravityAcceleration(p);
     e.weight = m * g.norm();
@@ -374,14 +266,15 @@ class Flight6Dof final : public HybridSystem {
     const gnc::AutopilotGains gains = autopilot_.At(PhaseOf(modes_), t);
     const double relief =
         gnc::LoadReliefRamp(t, load_relief_start_, load_relief_end_, kLoadReliefRamp);
+    const auto blended = gains.Blend(relief);
     Eigen::Vector3d Ka, Ke, Kr, Kw, Kn, Ki;
     for (int c = 0; c < 3; ++c) {
-      const auto& ch = gains.channel[static_cast<std::size_t>(c)];
+      const auto& ch = blended[static_cast<std::size_t>(c)];
       Ka[c] = ch.attitude;
       Ke[c] = ch.attitude_integral;
       Kr[c] = ch.rate;
       Kw[c] = ch.acceleration;
-      Kn[c] = c == gnc::kRoll ? 0.0 : relief * ch.lateral;
+      Kn[c] = c == gnc::kRoll ? 0.0 : ch.lateral;
       Ki[c] = ch.integral;
     }
     const Eigen::Vector3d xi3(0.0, xi[0], xi[1]);
@@ -457,165 +350,7 @@ class Flight6Dof final : public HybridSystem {
   mutable Eigen::VectorXd cache_x_;
 };
 
-// ---- Autopilot design along the calm 3-DOF reference flight -------------------------------
-
-// The closed-loop pole pattern of the design: a pair at natural frequency w_n with damping
-// zeta per channel, |lambda| = w_n, so |lambda| h = w_n h <= 1 for h = 0.5 s when w_n <= 2.
-constexpr double kPitchYawNaturalFrequency = 1.0;  // [rad/s]
-constexpr double kRollNaturalFrequency = 1.0;      // [rad/s]
-constexpr double kDamping = 0.7;
-// Under closed-loop guidance a real pole at -p joins the pair (attitude-error integral).
-constexpr double kIntegralPole = 0.3;  // [rad/s]
-
 }  // namespace
-
-ChannelPlants LinearisedPlant(const mission::Mission& mission, const FlightSample& sample,
-                              Configuration configuration, bool srm_burning, double srm_ignition,
-                              bool stage1_burning, bool stage2_burning) {
-  const auto& vehicle = mission.vehicle();
-  const auto& model = vehicle.model(configuration);
-  const auto mp = model.mass_properties.Evaluate(sample.mass);
-  const env::AtmosphereFit atmosphere;
-  const double p_amb = atmosphere.Evaluate(std::max(sample.altitude, 0.0)).pressure;
-  // Control moment per rad of deflection about each axis, summed over the engines.
-  double pitch_moment = 0.0;  // [N m / rad]
-  double yaw_moment = 0.0;
-  double roll_moment = 0.0;
-  double thrust = 0.0;
-  auto add = [&](double f, const Eigen::Vector3d& point) {
-    const Eigen::Vector3d r = point - mp.cg_B;
-    pitch_moment += f * -r.x();
-    yaw_moment += f * -r.x();
-    roll_moment += f * RollMix(point).dot(Eigen::Vector2d(r.y(), r.z()));
-    thrust += f;
-  };
-  if (srm_burning) {
-    for (int k = 0; k < vehicle.srm().count(); ++k) {
-      const double f = vehicle.srm().MotorThrust(k, sample.t - srm_ignition, p_amb).thrust;
-      add(f, vehicle.srm().motors()[static_cast<std::size_t>(k)].thrust_point_B);
-    }
-  }
-  double roll_jet = 0.0;
-  for (int s = 0; s < 2; ++s) {
-    if (!(s == 0 ? stage1_burning : stage2_burning)) continue;
-    for (const auto& engine : vehicle.stage(s).engines) {
-      add(engine.Thrust(p_amb).thrust, engine.gimbal_point_B());
-    }
-    roll_jet = std::max(roll_jet, vehicle.stage(s).roll_control_max_torque);
-  }
-  roll_moment += roll_jet / kRollJetFullCommand;
-  const auto c = model.aerodynamics.Evaluate(sample.mach, 0.0, 0.0);
-  const double qS = sample.dynamic_pressure * model.aerodynamics.reference().area;
-  ChannelPlants plants;
-  // Pitch: theta'' = mu_alpha alpha + mu_delta delta, the normal force qS C_N_alpha alpha acting
-  // at the centre of pressure; yaw alike with the side force (C_Y_beta < 0 for beta = -alpha_y).
-  const double pitch_arm = c.x_cp_normal.value - mp.cg_B.x();
-  const double yaw_arm = c.x_cp_side.value - mp.cg_B.x();
-  plants.channel[gnc::kPitch] = {qS * c.normal.d_alpha * pitch_arm / mp.inertia_B(1, 1),
-                                 pitch_moment / mp.inertia_B(1, 1),
-                                 qS * c.normal.d_alpha / sample.mass, -thrust / sample.mass};
-  plants.channel[gnc::kYaw] = {-qS * c.side.d_beta * yaw_arm / mp.inertia_B(2, 2),
-                               yaw_moment / mp.inertia_B(2, 2), -qS * c.side.d_beta / sample.mass,
-                               -thrust / sample.mass};
-  plants.channel[gnc::kRoll] = {0.0, roll_moment / mp.inertia_B(0, 0), 0.0, 0.0};
-  return plants;
-}
-
-gnc::AutopilotSchedule DesignAutopilot(const mission::Mission& mission,
-                                       const FlightOptions& options) {
-  const environment::WindProfile* calm = nullptr;
-  // The reference need not reach the orbit (controls far from nominal may not): its flight
-  // conditions up to where it ends serve, as long as it staged into stage II.
-  const FlightResult reference = Fly3Dof(mission, calm, options, true);
-  auto event_time = [&](const char* name) {
-    for (const auto& e : reference.events) {
-      if (e.name == name) return e.t;
-    }
-    if (std::string_view(name) == "stage2_shutdown" && !reference.history.empty()) {
-      return reference.history.back().t;
-    }
-    throw std::invalid_argument(
-        std::string("DesignAutopilot: the calm 3-DOF reference flight has no event ") + name +
-        (reference.completed ? "" : " (it failed: " + reference.message + ")"));
-  };
-  const double srm_ignition = event_time("srm_ignition");
-  const double stage1_ignition = event_time("stage1_ignition");
-  const double srm_separation = event_time("srm_separation");
-  const double fairing_separation = event_time("fairing_separation");
-  const double stage1_shutdown = event_time("stage1_shutdown");
-  const double stage12_separation = event_time("stage12_separation");
-  const double stage2_shutdown = event_time("stage2_shutdown");
-  // Design points per phase, just inside each phase's span (every engine of the phase burning).
-  auto grid = [](double a, double b, double step) {
-    std::vector<double> t;
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a) / step)));
-    for (int k = 0; k <= n; ++k) t.push_back(a + (b - a) * k / n);
-    return t;
-  };
-  constexpr double kInside = 0.05;  // [s]
-  std::array<std::vector<double>, gnc::kAutopilotPhaseCount> points;
-  using gnc::AutopilotPhase;
-  // SRMs alone: every 5 s, every second through the tail-off (thrust falls from 105 s).
-  const double tail_off = srm_ignition + 104.0;
-  points[static_cast<int>(AutopilotPhase::kSrm)] = grid(srm_ignition + 1.0, tail_off, 5.0);
-  for (double t : grid(tail_off + 1.0, stage1_ignition - kInside, 1.0)) {
-    points[static_cast<int>(AutopilotPhase::kSrm)].push_back(t);
-  }
-  points[static_cast<int>(AutopilotPhase::kSrmAndStage1)] =
-      grid(stage1_ignition + kInside, srm_separation - kInside, 1.0);
-  points[static_cast<int>(AutopilotPhase::kStage1)] =
-      grid(srm_separation + kInside, stage1_shutdown - kInside, 10.0);
-  points[static_cast<int>(AutopilotPhase::kStage2)] =
-      grid(stage12_separation + kInside, stage2_shutdown - kInside, 10.0);
-  std::array<gnc::GainTable, gnc::kAutopilotPhaseCount> tables;
-  for (int phase = 0; phase < gnc::kAutopilotPhaseCount; ++phase) {
-    const auto& times = points[static_cast<std::size_t>(phase)];
-    if (times.empty()) continue;
-    std::vector<gnc::AutopilotGains> gains;
-    for (double t : times) {
-      const auto it = std::min_element(reference.history.begin(), reference.history.end(),
-                                       [t](const FlightSample& a, const FlightSample& b) {
-                                         return std::abs(a.t - t) < std::abs(b.t - t);
-                                       });
-      Configuration config = Configuration::kStage2;
-      if (t < srm_separation) {
-        config = Configuration::kStage0;
-      } else if (t < fairing_separation) {
-        config = Configuration::kStage1WithFairing;
-      } else if (t < stage12_separation) {
-        config = Configuration::kStage1;
-      }
-      const auto p = static_cast<AutopilotPhase>(phase);
-      const bool srm = p == AutopilotPhase::kSrm || p == AutopilotPhase::kSrmAndStage1;
-      const bool s1 = p == AutopilotPhase::kSrmAndStage1 || p == AutopilotPhase::kStage1;
-      const bool s2 = p == AutopilotPhase::kStage2;
-      FlightSample sample = *it;
-      sample.t = t;
-      const ChannelPlants plants =
-          LinearisedPlant(mission, sample, config, srm, srm_ignition, s1, s2);
-      gnc::AutopilotGains g;
-      for (int c = 0; c < 3; ++c) {
-        const auto& plant = plants.channel[static_cast<std::size_t>(c)];
-        if (!(plant.mu_delta > 0.0)) continue;  // no authority: the channel stays open
-        const double wn = c == gnc::kRoll ? kRollNaturalFrequency : kPitchYawNaturalFrequency;
-        auto& ch = g.channel[static_cast<std::size_t>(c)];
-        // theta'' = mu_alpha theta + mu_delta (K_a e + K_e z - K_r theta'), z' = e: with the
-        // integral, s^3 + mu_delta K_r s^2 + (mu_delta K_a - mu_alpha) s + mu_delta K_e =
-        // (s^2 + 2 zeta w_n s + w_n^2)(s + p); without it (p = 0) the pair alone.
-        const bool integral = p == AutopilotPhase::kStage1 || p == AutopilotPhase::kStage2;
-        const double pole = integral ? kIntegralPole : 0.0;
-        ch.attitude = (wn * wn + 2.0 * kDamping * wn * pole + plant.mu_alpha) / plant.mu_delta;
-        ch.rate = (2.0 * kDamping * wn + pole) / plant.mu_delta;
-        ch.attitude_integral = wn * wn * pole / plant.mu_delta;
-      }
-      gains.push_back(g);
-    }
-    tables[static_cast<std::size_t>(phase)] = gnc::GainTable(times, std::move(gains));
-  }
-  return gnc::AutopilotSchedule(std::move(tables));
-}
-
-namespace {}  // namespace
 
 FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindProfile* wind,
                      const FlightOptions& options, bool keep_history,

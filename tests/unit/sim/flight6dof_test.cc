@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -99,15 +100,40 @@ TEST(Flight6Dof, SevereWindFliesToOrbitWithTheAutopilotStable) {
   const auto r = Fly("severe");
   ASSERT_TRUE(r.completed) << r.message;
   // Bounded: the angle of attack stays below 20 deg (measured 16.2 deg, in stage II where q is
-  // zero) and the deflections inside their limits. The autopilot holds the attitude against
-  // the wind, so q-alpha exceeds the 3-DOF flight's (measured 5800 against 4618 psf deg); it
-  // stays within 1.5 times it.
+  // zero) and the deflections inside their limits. With load relief the 6-DOF q-alpha and
+  // q-beta stay below those of the 3-DOF flight, whose attitude is the command itself
+  // (measured 3119 and 1335 against 4618 and 1940 psf deg).
   EXPECT_LT(r.max_alpha, 20.0 * kDeg);
   EXPECT_LE(r.max_deflection, 6.0 * kDeg + 1e-12);
   const auto severe = Wind("severe");
   const auto three = Fly3Dof(Titan4(), &severe);
-  EXPECT_LT(r.max_q_alpha, 1.5 * three.max_q_alpha);
-  EXPECT_GT(r.max_q_alpha, 2.0 * Fly("calm").max_q_alpha);
+  EXPECT_LT(r.max_q_alpha, three.max_q_alpha);
+  EXPECT_LT(r.max_q_beta, three.max_q_beta);
+}
+
+// Load relief against the same autopilot without it (the relief gains replaced by the
+// attitude-only ones): the lateral-acceleration feedback turns the vehicle into the wind.
+TEST(Flight6Dof, LoadReliefLowersQAlphaAndQBetaInTheSevereWind) {
+  std::array<gnc::GainTable, gnc::kAutopilotPhaseCount> tables;
+  for (int p = 0; p < gnc::kAutopilotPhaseCount; ++p) {
+    const auto& table = Autopilot().table(static_cast<gnc::AutopilotPhase>(p));
+    if (table.empty()) continue;
+    auto gains = table.gains();
+    for (auto& g : gains) g.relief = g.channel;
+    tables[static_cast<std::size_t>(p)] = gnc::GainTable(table.times(), gains);
+  }
+  const gnc::AutopilotSchedule without(tables);
+  const auto severe = Wind("severe");
+  const auto with_relief = Fly("severe");
+  const auto no_relief = Fly6Dof(Titan4(), &severe, {}, false, &without);
+  ASSERT_TRUE(with_relief.completed && no_relief.completed);
+  std::printf(
+      "[ measure  ] severe wind q-alpha, q-beta [psf deg]: with relief %.0f, %.0f; without "
+      "%.0f, %.0f\n",
+      with_relief.max_q_alpha / 47.880259 / kDeg, with_relief.max_q_beta / 47.880259 / kDeg,
+      no_relief.max_q_alpha / 47.880259 / kDeg, no_relief.max_q_beta / 47.880259 / kDeg);
+  EXPECT_LT(with_relief.max_q_alpha, 0.9 * no_relief.max_q_alpha);
+  EXPECT_LT(with_relief.max_q_beta, 0.9 * no_relief.max_q_beta);
 }
 
 // The paper's claim in 6-DOF: a 0.5 s step is as accurate as the tight reference (CVODES,
@@ -128,7 +154,7 @@ TEST(Flight6Dof, HalfSecondRkl3AgreesWithTheCvodesReference) {
 
 // The paper's POST comparison: 0.5 s against 0.04 s, angle of attack and body pitch rate
 // histories over stage 0 (liftoff to stage I guidance) within 1 % of their peaks (measured
-// 0.10 % and 0.19 %; the paper reports under 0.1 %).
+// 0.15 % and 0.57 %; the paper reports under 0.1 %).
 TEST(Flight6Dof, AlphaAndPitchRateHistoriesMatchTheFourHundredthsStep) {
   FlightOptions fine;
   fine.integrator.nominal_step = 0.04;
@@ -163,21 +189,39 @@ TEST(Flight6Dof, DeterministicAndTheDesignedScheduleIsReused) {
   EXPECT_EQ(a.poi.p_I, b.poi.p_I);
 }
 
-TEST(Flight6Dof, DesignedGainsPlaceThePolesForTheHalfSecondStep) {
-  // Every designed channel: the pole pattern's natural frequency w_n satisfies w_n h <= 1 at
-  // h = 0.5 s, so K_r mu_delta = 2 zeta w_n + p and K_a mu_delta = w_n^2 + 2 zeta w_n p +
-  // mu_alpha stay bounded; here we check the schedule is non-empty in every powered phase and
-  // its gains finite and positive where there is authority.
-  for (int p = 0; p < 4; ++p) {
-    const auto& table = Autopilot().table(static_cast<gnc::AutopilotPhase>(p));
-    ASSERT_FALSE(table.empty()) << gnc::AutopilotPhaseName(static_cast<gnc::AutopilotPhase>(p));
-    for (const auto& g : table.gains()) {
-      EXPECT_GT(g.channel[gnc::kPitch].attitude, 0.0);
-      EXPECT_GT(g.channel[gnc::kPitch].rate, 0.0);
-      EXPECT_GT(g.channel[gnc::kYaw].attitude, 0.0);
+// Every design point along the flight meets the stated spec: closed-loop poles within
+// |lambda| h <= 1 at the 0.5 s step (1 rad/s unless the airframe's divergence needs more),
+// lower and upper gain margins of 6 dB and a phase margin of 30 deg, with and without load
+// relief; every powered phase has a table and the coast none.
+TEST(Flight6Dof, EveryDesignPointMeetsTheSpec) {
+  const auto design = DesignAutopilotSchedule(Titan4());
+  EXPECT_TRUE(design.misses.empty()) << design.misses.front();
+  ASSERT_GT(design.points.size(), 50u);
+  double worst_gm = 1e9, worst_pm = 1e9, fastest = 0.0;
+  for (const auto& p : design.points) {
+    EXPECT_LE(p.pole_limit * 0.5, 1.0 + 1e-12) << p.t;
+    for (int c = 0; c < 3; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      if (!(p.plant[k].mu_delta > 0.0)) continue;
+      for (const auto* d : {&p.design[k], &p.relief[k]}) {
+        EXPECT_TRUE(d->meets_spec) << p.t << " " << c << ": " << d->why_not;
+        EXPECT_LE(d->max_pole_magnitude, p.pole_limit * (1.0 + 1e-6)) << p.t << " " << c;
+        worst_gm = std::min({worst_gm, d->lower_gain_margin_db, d->upper_gain_margin_db});
+        worst_pm = std::min(worst_pm, d->phase_margin_deg);
+        fastest = std::max(fastest, d->max_pole_magnitude);
+      }
     }
   }
-  EXPECT_TRUE(Autopilot().table(gnc::AutopilotPhase::kCoast).empty());
+  std::printf(
+      "[ measure  ] %zu design points: worst gain margin %.1f dB, worst phase margin %.1f "
+      "deg, fastest pole %.2f rad/s\n",
+      design.points.size(), worst_gm, worst_pm, fastest);
+  EXPECT_GE(worst_gm, 6.0);
+  EXPECT_GE(worst_pm, 30.0);
+  for (int p = 0; p < 4; ++p) {
+    EXPECT_FALSE(design.schedule.table(static_cast<gnc::AutopilotPhase>(p)).empty()) << p;
+  }
+  EXPECT_TRUE(design.schedule.table(gnc::AutopilotPhase::kCoast).empty());
 }
 
 TEST(Flight6Dof, RejectsInvalidOptionsAndAnEmptySchedule) {
