@@ -70,11 +70,13 @@ std::vector<EventSpec> MissionEventSpecs(const mission::Mission& m, double* stag
 }
 
 AscentModes::AscentModes(const mission::Mission& mission,
-                         const gnc::AscentGuidanceOptions& guidance)
+                         const gnc::AscentGuidanceOptions& guidance,
+                         const mission::Stage0Steering& steering,
+                         const mission::BurnoutAim& stage1_aim)
     : mission_(mission),
       vehicle_(mission.vehicle()),
       guidance_(guidance),
-      schedule_(mission.stage0_steering().Schedule()),
+      schedule_(steering.Schedule()),
       schedule_breaks_(schedule_.BreakTimes()),
       phase_time_(-std::numeric_limits<double>::infinity()) {
   const auto& park = mission.park_orbit();
@@ -83,9 +85,8 @@ AscentModes::AscentModes(const mission::Mission& mission,
       gnc::OrbitInjectionAim(a + park.perigee_altitude, a + park.apogee_altitude, park.inclination,
                              park.longitude_of_ascending_node, park.cutoff_true_anomaly,
                              env::wgs84::kGravitationalParameter);
-  const auto& b = mission.stage1_burnout_aim();
-  stage1_aim_.radius = b.radius;
-  stage1_aim_.radius_rate = b.radius_rate;
+  stage1_aim_.radius = stage1_aim.radius;
+  stage1_aim_.radius_rate = stage1_aim.radius_rate;
   stage1_aim_.orbit_normal_I = stage2_aim_.orbit_normal_I;
 }
 

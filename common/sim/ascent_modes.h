@@ -38,7 +38,9 @@ std::vector<EventSpec> MissionEventSpecs(const mission::Mission& mission, double
 
 class AscentModes {
  public:
-  AscentModes(const mission::Mission& mission, const gnc::AscentGuidanceOptions& guidance);
+  //! The mission flown with `steering` in stage 0 and `stage1_aim` for stage I.
+  AscentModes(const mission::Mission& mission, const gnc::AscentGuidanceOptions& guidance,
+              const mission::Stage0Steering& steering, const mission::BurnoutAim& stage1_aim);
 
   //! The conditions that depend on the state alone: stage1_propellant, stage2_propellant,
   //! stage2_cutoff. False for the others.

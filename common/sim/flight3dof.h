@@ -66,6 +66,11 @@ struct FlightOptions {
   //! |lambda| h <= 1 at every step size; 1 /s with CVODES. See EffectiveQuaternionGain.
   std::optional<double> quaternion_gain;
   double t_max = 2000.0;  //!< [s] safety stop
+  //! The stage 0 steering (roll rate, pitch and yaw rates and accelerations per segment) to fly
+  //! instead of the mission's: the optimiser's controls. Unset: the mission's. (6-DOF flight.)
+  std::optional<mission::Stage0Steering> steering;
+  //! The stage I burnout aim instead of the mission's. Unset: the mission's. (6-DOF flight.)
+  std::optional<mission::BurnoutAim> stage1_aim;
 };
 
 struct FlightEvent {

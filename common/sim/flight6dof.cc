@@ -73,7 +73,8 @@ class Flight6Dof final : public HybridSystem {
  public:
   Flight6Dof(const mission::Mission& mission, const env::WindProfile* wind,
              const FlightOptions& options, const gnc::AutopilotSchedule& autopilot)
-      : modes_(mission, options.guidance),
+      : modes_(mission, options.guidance, options.steering.value_or(mission.stage0_steering()),
+               options.stage1_aim.value_or(mission.stage1_burnout_aim())),
         vehicle_(mission.vehicle()),
         wind_(wind),
         quaternion_gain_(EffectiveQuaternionGain(options)),
