@@ -180,11 +180,11 @@ double MaxMagnitude(const Eigen::VectorXcd& v) {
   return r;
 }
 
-// Solves the pole-placement equations of DesignAxis (docs/models-autopilot.md): the closed-loop
-// characteristic polynomial D (s^2 + 2 zeta w s + w^2)(s + r) with D = algebraic_loop_gain,
-// unknowns (k_attitude, k_rate, r) or, with load relief, (k_attitude, k_rate, k_lateral, r)
-// plus the quasi-steady wind condition k_a mu_d = g (k_a mu_d + k_n V e - mu_alpha). Returns
-// false if the equations are singular.
+// Solves the pole-placement equations of DesignAxis (docs/models.md ("Gain design of one axis")):
+// the closed-loop characteristic polynomial D (s^2 + 2 zeta w s + w^2)(s + r) with D =
+// algebraic_loop_gain, unknowns (k_attitude, k_rate, r) or, with load relief, (k_attitude, k_rate,
+// k_lateral, r) plus the quasi-steady wind condition k_a mu_d = g (k_a mu_d + k_n V e - mu_alpha).
+// Returns false if the equations are singular.
 bool SolvePlacement(const AxisPlant& p, const AxisDesignSpec& spec, bool load_relief,
                     double target_wind_gain, AxisGains* gains, double* path_pole) {
   const double w = spec.PoleLimit();

@@ -22,7 +22,7 @@
 // The flight integrates the closed loop with a 3rd-order Runge-Kutta method at step h, so every
 // closed-loop pole must satisfy |lambda| h <= pole_step_product. The design places the attitude
 // pair at |lambda| = pole_step_product / h with the stated damping; design rule, margins and
-// measured figures in docs/models-autopilot.md.
+// measured figures in docs/models.md ("Gain design of one axis").
 
 #include <Eigen/Dense>
 #include <complex>
@@ -159,9 +159,9 @@ AxisMargins ComputeMargins(const AxisPlant& plant, const AxisGains& gains);
 //! != 0). Throws std::invalid_argument for invalid inputs or a zero denominator.
 double QuasiSteadyWindAlphaGain(const AxisPlant& plant, const AxisGains& gains);
 
-//! Designs the pitch (or yaw) gains for `plant` (rule in docs/models-autopilot.md) and checks
-//! them with ClosedLoopPoles and ComputeMargins. Throws std::invalid_argument for an invalid
-//! plant or spec; an unreachable spec gives meets_spec = false with why_not.
+//! Designs the pitch (or yaw) gains for `plant` (rule in docs/models.md ("Gain design of one
+//! axis")) and checks them with ClosedLoopPoles and ComputeMargins. Throws std::invalid_argument
+//! for an invalid plant or spec; an unreachable spec gives meets_spec = false with why_not.
 AxisDesign DesignAxis(const AxisPlant& plant, const AxisDesignSpec& spec);
 
 //! Roll: phi'' = mu_delta_roll delta, attitude and rate feedback only, the pole pair at the

@@ -192,7 +192,7 @@ TEST(AutopilotDesign, DesignedPolesWithinLimitAndMarginsMeetSpecOverRepresentati
       "exact |exp(z)| %.4f arg %.2f deg\n",
       z.real(), z.imag(), std::abs(rk3), std::arg(rk3) * 180.0 / kPi, std::abs(std::exp(z)),
       std::arg(std::exp(z)) * 180.0 / kPi);
-  // Representative lines for docs/models-autopilot.md.
+  // Representative lines for docs/models.md ("Gain design of one axis").
   const AxisPlant worst{1.5, 1.0, 60.0, -25.0, 400.0};
   PrintDesign("max q mu_a 1.5 mu_d 1 z_a 60", DesignAxis(worst, spec));
   PrintDesign("max q mu_a 1.5 mu_d 1 z_a 60 load relief", DesignAxis(worst, relief));
