@@ -38,6 +38,52 @@ cv = simulate("--integrator", "cvodes")
 w = simulate("--wind", "data/winds/severe.csv")
 ev = {e["name"]: e["time_s"] for e in c["events"]}
 
+# The 6-DOF flights, with time histories for the alpha and pitch-rate comparison.
+tmp = tempfile.mkdtemp(prefix="titan-validation-")
+c6 = simulate("--history", os.path.join(tmp, "h05.csv"), model="6dof")
+f6 = simulate("--step", "0.04", "--history", os.path.join(tmp, "h004.csv"), model="6dof")
+cv6 = simulate("--integrator", "cvodes", model="6dof")
+w6 = simulate("--wind", "data/winds/severe.csv", model="6dof")
+ev6 = {e["name"]: e["time_s"] for e in c6["events"]}
+ef6 = {e["name"]: e["time_s"] for e in f6["events"]}
+ecv6 = {e["name"]: e["time_s"] for e in cv6["events"]}
+
+
+def history(name):
+    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(open(os.path.join(tmp, name)))]
+
+
+h05, h004 = history("h05.csv"), history("h004.csv")
+
+
+def interpolate(rows, t, key):
+    lo, hi = 0, len(rows) - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if rows[mid]["time_s"] < t:
+            lo = mid
+        else:
+            hi = mid
+    a, b = rows[lo], rows[hi]
+    if b["time_s"] == a["time_s"]:
+        return b[key]
+    u = (t - a["time_s"]) / (b["time_s"] - a["time_s"])
+    return a[key] + u * (b[key] - a[key])
+
+
+def history_difference(key, t0, t1):
+    rows = [r for r in h05 if t0 <= r["time_s"] <= t1]
+    peak = max(abs(r[key]) for r in rows)
+    worst = max(abs(r[key] - interpolate(h004, r["time_s"], key)) for r in rows)
+    return 100.0 * worst / peak, peak
+
+
+alpha_pct, alpha_peak = history_difference("alpha_deg", 1.0, 131.0)
+rate_pct, rate_peak = history_difference("q_dps", 1.0, 131.0)
+alpha_pct_all, _ = history_difference("alpha_deg", 1.0, c6["poi"]["time_s"])
+rate_pct_all, rate_peak_all = history_difference("q_dps", 1.0, c6["poi"]["time_s"])
+shutil.rmtree(tmp)
+
 # Stage 0 pitch-program scan (see "Not calibrated"): edited copies of the bundled mission.
 # Kick over 10-25 s, then per segment (25-55, 55-85, 85-131 s) rate [deg/s] and angular
 # acceleration [deg/s^2], fitted by coordinate descent to minimise the sum of alpha^2 over
@@ -112,33 +158,82 @@ L = ["# Validation and calibration against the paper", "",
      "What this project reproduces of the paper's tables, each figure labelled as **calibration** (a",
      "number the bundled data were tuned to reproduce) or a **check** (a result nobody tuned for).",
      "Written by `tests/validation/make_validation_md.py BUILD_DIR` from `titan-top simulate --json`",
-     "(calm wind at 0.5 s and 0.04 s, and the bundled severe wind). The flight here is the 3-DOF",
-     "flight; the 6-DOF flight, the optimiser (Table 6) and the NAVE partials follow.", "",
-     "## Table 4: events (calm wind, 3-DOF)", "",
-     "| event | paper, 6-DOF TOP (0.5 s) | this project, RKL3 0.5 s | this project, RKL3 0.04 s | kind |",
-     "|---|---|---|---|---|"]
+     "(calm wind at 0.5 s and 0.04 s, and the bundled severe wind). The calibration is made on the",
+     "3-DOF flight (issue of the mission data); the 6-DOF flight (the default) flies the same",
+     "controls. The optimiser (Table 6) and the NAVE partials follow.", "",
+     "## Table 4: events (calm wind)", "",
+     "| event | paper, 6-DOF TOP (0.5 s) | 6-DOF, RKL3 0.5 s | 6-DOF, RKL3 0.04 s | 3-DOF, RKL3 0.5 s | 3-DOF, RKL3 0.04 s | kind |",
+     "|---|---|---|---|---|---|---|"]
 for key, label, p in paper:
-    L.append("| %s | %.3f | %.3f | %.3f | %s |" % (label, p, ev[key], ef[key], kinds.get(key, "input time")))
-L.append("| (liftoff: thrust exceeds weight) | - | %.3f | %.3f | check |" % (ev["liftoff"], ef["liftoff"]))
-pc, pf = c["poi"], f["poi"]
+    L.append("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %s |" % (label, p, ev6[key], ef6[key], ev[key], ef[key], kinds.get(key, "input time")))
+L.append("| (liftoff: thrust exceeds weight) | - | %.3f | %.3f | %.3f | %.3f | check |" % (ev6["liftoff"], ef6["liftoff"], ev["liftoff"], ef["liftoff"]))
+pc, pf, p6, pf6 = c["poi"], f["poi"], c6["poi"], f6["poi"]
+
+
+def poi_row(label, post, top, key, fmt, kind):
+    return ("| %s | %s | %s | " + fmt + " | " + fmt + " | " + fmt + " | " + fmt + " | %s |") % (
+        label, post, top, p6[key], pf6[key], pc[key], pf[key], kind)
+
+
 L += ["", "## Table 5: conditions at POI (upper-stage separation)", "",
-      "| variable | paper, 6-DOF POST | paper, 6-DOF TOP | this project, 0.5 s | this project, 0.04 s | kind |",
-      "|---|---|---|---|---|---|",
-      "| time, s | 540.095 | 540.095 | %.3f | %.3f | follows from stage II shutdown |" % (pc["time_s"], pf["time_s"]),
-      "| perigee altitude, nmi | 84.550 | 84.540 | %.3f | %.3f | guidance aim (mission target) |" % (pc["perigee_alt_nmi"], pf["perigee_alt_nmi"]),
-      "| apogee altitude, nmi | 118.328 | 117.873 | %.3f | %.3f | guidance aim (mission target) |" % (pc["apogee_alt_nmi"], pf["apogee_alt_nmi"]),
-      "| inclination, deg | 28.62 | 28.62 | %.3f | %.3f | guidance aim |" % (pc["inclination_deg"], pf["inclination_deg"]),
-      "| argument of perigee, deg | 84.20 | 83.98 | %.3f | %.3f | calibration (cutoff true anomaly 14.95 deg) |" % (pc["arg_perigee_deg"], pf["arg_perigee_deg"]),
-      "| longitude of ascending node, deg | 30.29 | 30.50 | %.3f | %.3f | guidance aim |" % (pc["raan_deg"], pf["raan_deg"]),
-      "", "## Table 6: stage II propellant margin (so far: the 3-DOF flight of the bundled controls)", "",
-      "| case | paper | this project | kind |", "|---|---|---|---|",
-      "| no winds | about 2,100 lb | %.1f lb | calibration (payload 12,830 kg) |" % c["margin_lb"],
-      "| severe wind, same controls | - | %.1f lb | check |" % w["margin_lb"],
-      "", "Loads of the same flights (3-DOF: the attitude is the command, so the wind shows in alpha and beta):", "",
-      "| case | max q, psf | max q-alpha, psf deg | max q-beta, psf deg |", "|---|---|---|---|",
-      "| calm | %.1f | %.0f | %.0f |" % (c["max_q_psf"], c["max_qalpha_psf_deg"], c["max_qbeta_psf_deg"]),
-      "| severe | %.1f | %.0f | %.0f |" % (w["max_q_psf"], w["max_qalpha_psf_deg"], w["max_qbeta_psf_deg"]),
-      "", "## Integration step (check)", "",
+      "| variable | paper, 6-DOF POST | paper, 6-DOF TOP | 6-DOF, 0.5 s | 6-DOF, 0.04 s | 3-DOF, 0.5 s | 3-DOF, 0.04 s | kind |",
+      "|---|---|---|---|---|---|---|---|",
+      poi_row("time, s", "540.095", "540.095", "time_s", "%.3f", "follows from stage II shutdown"),
+      poi_row("perigee altitude, nmi", "84.550", "84.540", "perigee_alt_nmi", "%.3f", "guidance aim (mission target)"),
+      poi_row("apogee altitude, nmi", "118.328", "117.873", "apogee_alt_nmi", "%.3f", "guidance aim (mission target)"),
+      poi_row("inclination, deg", "28.62", "28.62", "inclination_deg", "%.3f", "guidance aim"),
+      poi_row("argument of perigee, deg", "84.20", "83.98", "arg_perigee_deg", "%.3f", "calibration on 3-DOF (cutoff true anomaly 16.2 deg); 6-DOF a check"),
+      poi_row("longitude of ascending node, deg", "30.29", "30.50", "raan_deg", "%.3f", "guidance aim"),
+      "", "## Table 6: stage II propellant margin (so far: the bundled controls, no optimisation)", "",
+      "| case | paper | 6-DOF | 3-DOF | kind |", "|---|---|---|---|---|",
+      "| no winds | about 2,100 lb | %.1f lb | %.1f lb | calibration on 3-DOF (payload 15,700 kg); 6-DOF a check |" % (c6["margin_lb"], c["margin_lb"]),
+      "| severe wind, same controls | - | %.1f lb | %.1f lb | check |" % (w6["margin_lb"], w["margin_lb"]),
+      "", "Loads of the same flights. In 3-DOF the attitude is the command, so the wind shows in alpha",
+      "and beta in full; in 6-DOF the autopilot's load relief turns the vehicle into the wind:", "",
+      "| case | max q, psf | max q-alpha, psf deg | max q-beta, psf deg | max alpha, deg | max TVC deflection, deg |", "|---|---|---|---|---|---|",
+      "| calm, 6-DOF | %.1f | %.0f | %.0f | %.2f | %.2f |" % (c6["max_q_psf"], c6["max_qalpha_psf_deg"], c6["max_qbeta_psf_deg"], c6["max_alpha_deg"], c6["max_deflection_deg"]),
+      "| severe, 6-DOF | %.1f | %.0f | %.0f | %.2f | %.2f |" % (w6["max_q_psf"], w6["max_qalpha_psf_deg"], w6["max_qbeta_psf_deg"], w6["max_alpha_deg"], w6["max_deflection_deg"]),
+      "| calm, 3-DOF | %.1f | %.0f | %.0f | - | - |" % (c["max_q_psf"], c["max_qalpha_psf_deg"], c["max_qbeta_psf_deg"]),
+      "| severe, 3-DOF | %.1f | %.0f | %.0f | - | - |" % (w["max_q_psf"], w["max_qalpha_psf_deg"], w["max_qbeta_psf_deg"]),
+      "", "max alpha is over the whole flight after 10 s: the largest values come in stages I and II,",
+      "where q is zero and the angle is meaningless for loads.",
+      "", "## 6-DOF minus 3-DOF (same controls, calm)", "",
+      "| quantity | 6-DOF | 3-DOF | difference |", "|---|---|---|---|",
+      "| margin, lb | %.2f | %.2f | %.2f |" % (c6["margin_lb"], c["margin_lb"], c6["margin_lb"] - c["margin_lb"]),
+      "| max q, psf | %.2f | %.2f | %.2f |" % (c6["max_q_psf"], c["max_q_psf"], c6["max_q_psf"] - c["max_q_psf"]),
+      "| max q-alpha, psf deg | %.1f | %.1f | %.1f |" % (c6["max_qalpha_psf_deg"], c["max_qalpha_psf_deg"], c6["max_qalpha_psf_deg"] - c["max_qalpha_psf_deg"]),
+      "| perigee, nmi | %.3f | %.3f | %.3f |" % (p6["perigee_alt_nmi"], pc["perigee_alt_nmi"], p6["perigee_alt_nmi"] - pc["perigee_alt_nmi"]),
+      "| apogee, nmi | %.3f | %.3f | %.3f |" % (p6["apogee_alt_nmi"], pc["apogee_alt_nmi"], p6["apogee_alt_nmi"] - pc["apogee_alt_nmi"]),
+      "| argument of perigee, deg | %.3f | %.3f | %.3f |" % (p6["arg_perigee_deg"], pc["arg_perigee_deg"], p6["arg_perigee_deg"] - pc["arg_perigee_deg"]),
+      "| stage II shutdown, s | %.3f | %.3f | %.3f |" % (ev6["stage2_shutdown"], ev["stage2_shutdown"], ev6["stage2_shutdown"] - ev["stage2_shutdown"]),
+      "",
+      "Causes: in 6-DOF the attitude lags its command (the autopilot's poles at 1-2 rad/s), the",
+      "engines deflect to trim the lateral cg offsets and the SRM tail-off mismatch, and the",
+      "vehicle must rotate at the guidance hand-overs (at 131 s by about 2 deg, at 315 s by about",
+      "15 deg, flown at a few deg/s) where the 3-DOF attitude jumps. The guidance re-solves from the",
+      "flown state every second and absorbs most of it before the freeze 8 s before cutoff; what",
+      "is left shows in the argument of perigee (the orbit is nearly circular, so it is sensitive",
+      "to the flight-path angle at cutoff: 1 m/s of radial velocity moves it by about 1.6 deg).",
+      "", "## 6-DOF integration accuracy (check)", "",
+      "The paper's claim for its 6-DOF TOP: a 0.5 s step as accurate as POST at 0.04 s.", "",
+      "| quantity | RKL3 0.5 s | RKL3 0.04 s | CVODES | goal |", "|---|---|---|---|---|",
+      "| margin, lb | %.3f | %.3f | %.3f | 0.5 s within 1 lb |" % (c6["margin_lb"], f6["margin_lb"], cv6["margin_lb"]),
+      "| largest event-time difference from CVODES, s | %.4f | %.4f | 0 | 0.01 s |" % (max(abs(ev6[k] - ecv6[k]) for k in ecv6), max(abs(ef6[k] - ecv6[k]) for k in ecv6)),
+      "| max q-alpha, psf deg | %.2f | %.2f | %.2f | within 0.5 %% |" % (c6["max_qalpha_psf_deg"], f6["max_qalpha_psf_deg"], cv6["max_qalpha_psf_deg"]),
+      "| steps | %d | %d | %d | |" % (c6["steps"], f6["steps"], cv6["steps"]),
+      "",
+      "Time histories, 0.5 s against 0.04 s (the 0.04 s history interpolated linearly at the",
+      "0.5 s step ends), largest difference as a percentage of the 0.5 s flight's peak:", "",
+      "| quantity | stage 0 (1-131 s) | whole flight | peak over stage 0 | goal |", "|---|---|---|---|---|",
+      "| angle of attack | %.3f %% | %.3f %% | %.3f deg | 1 %% (the paper: under 0.1 %%) |" % (alpha_pct, alpha_pct_all, alpha_peak),
+      "| body pitch rate | %.3f %% | %.3f %% | %.3f deg/s | 1 %% (the paper: under 0.1 %%) |" % (rate_pct, rate_pct_all, rate_peak),
+      "",
+      "Over the whole flight the pitch-rate peak (%.2f deg/s) is the rotation at the stage II" % rate_peak_all,
+      "hand-over, a transient on the attitude-error limit whose exact course depends on the step;",
+      "stage 0, where the loads are, is the paper's comparison (its Figs. 5 and 6).",
+      "The third-order convergence at 1, 0.5 and 0.25 s is shown on the 3-DOF flight below (the",
+      "6-DOF flight shares its integrator, events and guidance).",
+      "", "## 3-DOF integration step (check)", "",
       "Same controls, steps landing on every event, guidance cycle and SRM spline break point;",
       "the reference is CVODES (Adams, rtol 1e-10, atol 1e-8, internal step at most 0.25 s):",
       "", "| integrator | margin, lb | stage II shutdown, s | largest event-time difference from CVODES, s | steps |",
