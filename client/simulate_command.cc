@@ -103,7 +103,8 @@ int RunSimulate(int argc, const char* const* argv) {
            "axial_accel_mps2";
     if (model == "6dof") {
       out << ",q0,q1,q2,q3,p_dps,q_dps,r_dps,roll_error_deg,pitch_error_deg,yaw_error_deg,"
-             "roll_cmd_deg,pitch_cmd_deg,yaw_cmd_deg,max_deflection_deg,limited";
+             "roll_cmd_deg,pitch_cmd_deg,yaw_cmd_deg,max_deflection_deg,limited,xi_pitch_mps,"
+             "xi_yaw_mps,z_roll_deg_s,z_pitch_deg_s,z_yaw_deg_s";
     }
     out << "\n";
     for (const auto& s : r.history) {
@@ -114,12 +115,15 @@ int RunSimulate(int argc, const char* const* argv) {
       out << line;
       if (model == "6dof") {
         std::snprintf(line, sizeof(line),
-                      ",%.9f,%.9f,%.9f,%.9f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d",
+                      ",%.9f,%.9f,%.9f,%.9f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d,"
+                      "%.5f,%.5f,%.6f,%.6f,%.6f",
                       s.q_IB[0], s.q_IB[1], s.q_IB[2], s.q_IB[3], s.w_B.x() * kDeg,
                       s.w_B.y() * kDeg, s.w_B.z() * kDeg, s.attitude_error_B.x() * kDeg,
                       s.attitude_error_B.y() * kDeg, s.attitude_error_B.z() * kDeg,
                       s.control.x() * kDeg, s.control.y() * kDeg, s.control.z() * kDeg,
-                      s.max_deflection * kDeg, s.deflection_limited ? 1 : 0);
+                      s.max_deflection * kDeg, s.deflection_limited ? 1 : 0, s.pseudo_integral.x(),
+                      s.pseudo_integral.y(), s.attitude_integral.x() * kDeg,
+                      s.attitude_integral.y() * kDeg, s.attitude_integral.z() * kDeg);
         out << line;
       }
       out << "\n";

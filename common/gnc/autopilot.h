@@ -12,14 +12,17 @@
 // w - w_cmd: body rate error; w': body angular acceleration, which depends on
 // c itself (the algebraic loop the flight solves exactly before clamping); n: lateral specific
 // force of the channel (pitch: -a_z, yaw: +a_y; positive when the nose is above / right of the
-// air flow), and xi its pseudo integral, xi' = r(t) n - leak * xi; r(t) the load-relief ramp
-// (0 outside load relief). The roll channel has no lateral terms.
+// air flow), and xi its pseudo integral, xi' = r(t) n - leak xi (kPseudoIntegralLeak); r(t) the
+// load-relief ramp (0 outside load relief). The roll channel has no lateral terms.
 
 #include <array>
 #include <string>
 #include <vector>
 
 namespace titan::gnc {
+
+//! [1/s] leak of the lateral pseudo integral: xi' = r(t) n - kPseudoIntegralLeak xi.
+inline constexpr double kPseudoIntegralLeak = 0.2;
 
 //! Gains of one channel.
 struct ChannelGains {

@@ -66,6 +66,13 @@ std::vector<EventSpec> MissionEventSpecs(const mission::Mission& m, double* stag
                                         EventDirection::kFalling, "stage1_shutdown");
   depletion.terminal = true;
   specs.push_back(std::move(depletion));
+  // A safeguard: a flight that falls back below the ground ends there ("ground", the geodetic
+  // height plus 10 m, falling through zero), rather than in the atmosphere's or a table's range
+  // error further down.
+  EventSpec impact =
+      EventSpec::When("ground_impact", "ground", EventDirection::kFalling, "liftoff");
+  impact.terminal = true;
+  specs.push_back(std::move(impact));
   return specs;
 }
 
@@ -149,6 +156,9 @@ void AscentModes::OnEvent(std::string_view name, double t, Eigen::VectorXd& x) {
     held_ = gnc::SteeringParameters{};
     first_cycle_ = t;
     RunGuidance(t, x);
+  }
+  if (name == "ground_impact" && guidance_failure_.empty()) {
+    guidance_failure_ = "the vehicle fell back to the ground at t = " + std::to_string(t) + " s";
   }
   if (name == "stage2_depletion") {
     stage2_burning_ = false;

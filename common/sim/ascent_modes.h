@@ -30,9 +30,10 @@ inline constexpr int kCommonStateSize = 11;
 enum class Steering { kOpenLoop, kStage1, kHold, kStage2 };
 
 //! The mission's events as sequencer specs, plus "liftoff" (thrust exceeds weight, condition
-//! "liftoff") and the terminal safeguard "stage2_depletion". Conditions the flight must provide:
-//! liftoff, max_q, axial_acceleration, heating, stage1_propellant, stage2_cutoff,
-//! stage2_propellant. Sets *staging_threshold [m/s^2] and *heating_threshold [W/m^2].
+//! "liftoff") and the terminal safeguards "stage2_depletion" and "ground_impact" (condition
+//! "ground": geodetic height + 10 m). Conditions the flight must provide: liftoff, max_q,
+//! axial_acceleration, heating, ground, stage1_propellant, stage2_cutoff, stage2_propellant. Sets
+//! *staging_threshold [m/s^2] and *heating_threshold [W/m^2].
 std::vector<EventSpec> MissionEventSpecs(const mission::Mission& mission, double* staging_threshold,
                                          double* heating_threshold);
 
@@ -83,6 +84,7 @@ class AscentModes {
   Steering steering() const { return steering_; }
   bool in_stage0() const { return configuration_ == vehicle::Configuration::kStage0; }
   double cutoff_mass() const { return cutoff_mass_; }
+  //! Why the flight failed (guidance without solution, depletion, ground impact); empty if not.
   const std::string& guidance_failure() const { return guidance_failure_; }
   const mission::Mission& mission() const { return mission_; }
   const vehicle::Vehicle& vehicle() const { return vehicle_; }

@@ -18,6 +18,8 @@ namespace {
 using gnc::AutopilotPhase;
 using vehicle::Configuration;
 
+using gnc::kPseudoIntegralLeak;
+
 // Gains of an attitude loop with an attitude-error integral under guidance, where the plant is
 // a pure inertia (q ~ 0): theta'' = mu_alpha theta + mu_delta (K_a e + K_e z - K_r theta'),
 // z' = e, so that s^3 + mu_delta K_r s^2 + (mu_delta K_a - mu_alpha) s + mu_delta K_e =
@@ -28,6 +30,40 @@ gnc::ChannelGains IntegralDesign(const gnc::AxisPlant& plant, double w, double z
   g.rate = (2.0 * zeta * w + p) / plant.mu_delta;
   g.attitude_integral = w * w * p / plant.mu_delta;
   return g;
+}
+
+// The pseudo integral of the lateral specific force (the paper's low-frequency wind response):
+// half of the designed relief gain K_n moves into the integral, K_n (n + K_i xi) with
+// xi' = n - leak xi and K_i = leak, so that the quasi-steady relief is the designed one and the
+// high-frequency lateral gain is halved; K_w keeps the algebraic-loop gain 1 + K_w mu_delta +
+// K_n z_delta of the design. Checked again (poles within the limit, margins): if the check
+// fails, the proportional design is kept.
+gnc::AxisDesign WithPseudoIntegral(const gnc::AxisPlant& plant, const gnc::AxisDesign& relief,
+                                   const gnc::AxisDesignSpec& spec, double leak) {
+  if (relief.gains.k_lateral == 0.0 || !(leak > 0.0)) return relief;
+  gnc::AxisDesign d = relief;
+  const double loop_gain =
+      1.0 + relief.gains.k_acceleration * plant.mu_delta + relief.gains.k_lateral * plant.z_delta;
+  d.gains.k_lateral = 0.5 * relief.gains.k_lateral;
+  d.gains.k_integral = leak;
+  d.gains.integral_leak = leak;
+  d.gains.k_acceleration = (loop_gain - 1.0 - d.gains.k_lateral * plant.z_delta) / plant.mu_delta;
+  const Eigen::VectorXcd poles = gnc::ClosedLoopPoles(plant, d.gains);
+  const gnc::AxisMargins m = gnc::ComputeMargins(plant, d.gains);
+  d.closed_loop_poles = poles;
+  d.max_pole_magnitude = poles.cwiseAbs().maxCoeff();
+  d.lower_gain_margin_db = m.lower_gain_margin_db;
+  d.upper_gain_margin_db = m.upper_gain_margin_db;
+  d.phase_margin_deg = m.phase_margin_deg;
+  d.crossover_rad_s = m.crossover_rad_s;
+  d.margins = m;
+  d.wind_alpha_gain = gnc::QuasiSteadyWindAlphaGain(plant, d.gains);
+  const bool stable = (poles.real().array() < 0.0).all();
+  const bool ok = stable && d.max_pole_magnitude <= spec.PoleLimit() * (1.0 + 1e-9) &&
+                  m.lower_gain_margin_db >= spec.min_gain_margin_db &&
+                  m.upper_gain_margin_db >= spec.min_gain_margin_db &&
+                  m.phase_margin_deg >= spec.min_phase_margin_deg;
+  return ok ? d : relief;
 }
 
 gnc::ChannelGains FromAxis(const gnc::AxisGains& a) {
@@ -290,7 +326,8 @@ AutopilotScheduleDesign DesignAutopilotSchedule(const mission::Mission& mission,
           point.relief[k] = point.design[k];
         } else {
           point.design[k] = gnc::DesignAxis(plant, plain_spec);
-          point.relief[k] = gnc::DesignAxis(plant, relief_spec);
+          point.relief[k] = WithPseudoIntegral(plant, gnc::DesignAxis(plant, relief_spec),
+                                               relief_spec, kPseudoIntegralLeak);
           g.channel[k] = FromAxis(point.design[k].gains);
           g.relief[k] = FromAxis(point.relief[k].gains);
         }

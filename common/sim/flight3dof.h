@@ -51,6 +51,8 @@ struct FlightSample {
       Eigen::Vector3d::Zero();      //!< [rad] autopilot commands (roll, pitch, yaw)
   double max_deflection = 0.0;      //!< [rad] largest |deflection| of any engine after the limits
   bool deflection_limited = false;  //!< an engine's deflection was clamped at its limit
+  Eigen::Vector2d pseudo_integral = Eigen::Vector2d::Zero();    //!< [m/s] xi, pitch and yaw
+  Eigen::Vector3d attitude_integral = Eigen::Vector3d::Zero();  //!< [rad s] z, roll-pitch-yaw
 };
 
 struct FlightOptions {

@@ -30,9 +30,6 @@ constexpr int kIntegralIndex = 18;          // pseudo integrals, pitch and yaw (
 constexpr int kAttitudeIntegralIndex = 20;  // integral of the attitude error (3)
 constexpr int kStateSize = 23;
 
-// Pseudo-integral leak [1/s]: xi' = r n - leak xi, so xi follows the low-frequency part of the
-// lateral specific force (time constant 5 s) and decays after load relief.
-constexpr double kIntegralLeak = 0.2;
 // Load relief ramps in over this long after its start and out before its end [s].
 constexpr double kLoadReliefRamp = 5.0;
 // The attitude error the law acts on is limited to this angle (direction kept): a large command
@@ -91,7 +88,7 @@ class Flight6Dof final : public HybridSystem {
 
   bool HasCondition(std::string_view name) const override {
     return modes_.IsStateCondition(name) || name == "liftoff" || name == "max_q" ||
-           name == "axial_acceleration" || name == "heating";
+           name == "axial_acceleration" || name == "heating" || name == "ground";
   }
 
   double Condition(std::string_view name, double t, const Eigen::VectorXd& x) const override {
@@ -100,6 +97,7 @@ class Flight6Dof final : public HybridSystem {
     if (name == "liftoff") return e.thrust - e.weight;
     if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
     if (name == "heating") return HeatingRate(e.air) - heating_threshold_;
+    if (name == "ground") return e.air.position.height + 10.0;
     // max_q: dq/dt = 0.5 rho' hdot V^2 + rho v_air . a_air (see flight3dof.cc).
     const Eigen::Vector3d w_E = env::EarthAngularVelocity();
     const Eigen::Vector3d up = x.head<3>().normalized();
@@ -164,6 +162,8 @@ class Flight6Dof final : public HybridSystem {
     s.control = e.control;
     s.max_deflection = e.max_deflection;
     s.deflection_limited = e.limited;
+    s.pseudo_integral = x.segment<2>(kIntegralIndex);
+    s.attitude_integral = x.segment<3>(kAttitudeIntegralIndex);
     return s;
   }
 
@@ -325,8 +325,8 @@ class Flight6Dof final : public HybridSystem {
     }
     const Eigen::Vector3d n = lateral(force_B);
     const double r = relief;
-    e.xdot[kIntegralIndex] = r * n[gnc::kPitch] - kIntegralLeak * xi[0];
-    e.xdot[kIntegralIndex + 1] = r * n[gnc::kYaw] - kIntegralLeak * xi[1];
+    e.xdot[kIntegralIndex] = r * n[gnc::kPitch] - gnc::kPseudoIntegralLeak * xi[0];
+    e.xdot[kIntegralIndex + 1] = r * n[gnc::kYaw] - gnc::kPseudoIntegralLeak * xi[1];
     for (int c = 0; c < 3; ++c) {
       if (Ke[c] != 0.0 && !error_limited) e.xdot[kAttitudeIntegralIndex + c] = error[c];
     }

@@ -102,7 +102,7 @@ TEST(Flight6Dof, SevereWindFliesToOrbitWithTheAutopilotStable) {
   // Bounded: the angle of attack stays below 20 deg (measured 16.2 deg, in stage II where q is
   // zero) and the deflections inside their limits. With load relief the 6-DOF q-alpha and
   // q-beta stay below those of the 3-DOF flight, whose attitude is the command itself
-  // (measured 3119 and 1335 against 4618 and 1940 psf deg).
+  // (measured 3349 and 1514 against 4618 and 1940 psf deg).
   EXPECT_LT(r.max_alpha, 20.0 * kDeg);
   EXPECT_LE(r.max_deflection, 6.0 * kDeg + 1e-12);
   const auto severe = Wind("severe");
@@ -154,7 +154,7 @@ TEST(Flight6Dof, HalfSecondRkl3AgreesWithTheCvodesReference) {
 
 // The paper's POST comparison: 0.5 s against 0.04 s, angle of attack and body pitch rate
 // histories over stage 0 (liftoff to stage I guidance) within 1 % of their peaks (measured
-// 0.15 % and 0.57 %; the paper reports under 0.1 %).
+// 0.11 % and 0.33 %; the paper reports under 0.1 %).
 TEST(Flight6Dof, AlphaAndPitchRateHistoriesMatchTheFourHundredthsStep) {
   FlightOptions fine;
   fine.integrator.nominal_step = 0.04;
@@ -178,6 +178,35 @@ TEST(Flight6Dof, AlphaAndPitchRateHistoriesMatchTheFourHundredthsStep) {
       peak_rate / kDeg);
   EXPECT_LT(d_alpha, 0.01 * peak_alpha);
   EXPECT_LT(d_rate, 0.01 * peak_rate);
+}
+
+// Third-order convergence of the 6-DOF flight on its open-loop part (as for the 3-DOF flight,
+// the closed-loop guidance nulls the integration error in the margin): the state at 131 s from
+// steps of 1, 0.5 and 0.25 s (one quaternion gain, 0.5 /s, for all three).
+TEST(Flight6Dof, Rkl3ConvergesAtThirdOrder) {
+  Eigen::Vector3d p[3];
+  Eigen::Vector4d q[3];
+  for (int k = 0; k < 3; ++k) {
+    FlightOptions options;
+    options.integrator.nominal_step = 1.0 / std::pow(2.0, k);
+    options.quaternion_gain = 0.5;
+    const auto r = Fly("calm", options, true);
+    ASSERT_TRUE(r.completed) << r.message;
+    for (const auto& s : r.history) {
+      if (s.t == 131.0) {
+        p[k] = s.p_I;
+        q[k] = s.q_IB;
+      }
+    }
+  }
+  const double order = std::log2((p[1] - p[0]).norm() / (p[2] - p[1]).norm());
+  const double q_order = std::log2((q[1] - q[0]).norm() / (q[2] - q[1]).norm());
+  std::printf(
+      "[ measure  ] 6-DOF position at 131 s: differences %.3e, %.3e m, order %.2f; "
+      "attitude order %.2f\n",
+      (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), order, q_order);
+  EXPECT_NEAR(order, 3.0, 0.4);
+  EXPECT_NEAR(q_order, 3.0, 0.5);
 }
 
 TEST(Flight6Dof, DeterministicAndTheDesignedScheduleIsReused) {
