@@ -363,7 +363,7 @@ Mission LoadMissionFromJson(const util::Json& mission_json, const std::string& s
   const JsonReader root(mission_json, source);
   root.RejectUnknownFields({"name", "vehicle", "launch_site", "flight_azimuth",
                             "epoch_earth_rotation_angle", "events", "stage0_steering", "targets",
-                            "propellant_margin"});
+                            "propellant_margin", "targeting"});
   const std::string name = root.String("name");
   const std::string vehicle_path = LoadFilePath(root, "vehicle", directory);
   vehicle::Vehicle vehicle = LoadVehicle(vehicle_path);

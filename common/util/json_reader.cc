@@ -43,6 +43,10 @@ constexpr Unit kUnits[] = {
     {"ft^2", UnitKind::kArea, 0.09290304},
     {"kg/m^3", UnitKind::kDensity, 1.0},
     {"slug/ft^3", UnitKind::kDensity, 515.37881839319620344},  // (lbf s^2/ft)/ft^3
+    {"rad/s^2", UnitKind::kAngularAcceleration, 1.0},
+    {"deg/s^2", UnitKind::kAngularAcceleration, 0.017453292519943295769},
+    {"Pa rad", UnitKind::kPressureAngle, 1.0},
+    {"psf deg", UnitKind::kPressureAngle, 47.880258980335842616 * 0.017453292519943295769},
 };
 
 std::string KnownUnits(UnitKind kind) {
@@ -79,6 +83,10 @@ const char* UnitKindName(UnitKind kind) {
       return "an area";
     case UnitKind::kDensity:
       return "a density";
+    case UnitKind::kAngularAcceleration:
+      return "an angular acceleration";
+    case UnitKind::kPressureAngle:
+      return "a pressure times an angle";
   }
   return "?";
 }

@@ -27,10 +27,12 @@ enum class UnitKind {
   kPressure,     //!< Pa; also psf, psi
   kArea,         //!< m^2; also ft^2
   kDensity,      //!< kg/m^3; also slug/ft^3
+  kAngularAcceleration,  //!< rad/s^2; also deg/s^2
+  kPressureAngle,        //!< Pa rad (q alpha); also psf deg
 };
 
 //! "a length", "a mass", "a force", "a speed", "an angle", "an angular rate", "a time",
-//! "a pressure", "an area", "a density".
+//! "a pressure", "an area", "a density", "an angular acceleration", "a pressure times an angle".
 const char* UnitKindName(UnitKind kind);
 
 //! `value` given in `unit` converted to the SI unit of `kind` (value * factor, factors exact by

@@ -1,0 +1,95 @@
+#pragma once
+// The targeting problem of a mission (the paper's Table 1), defined in the mission file's
+// "targeting" section: the controls (stage 0 body rates and angular accelerations per segment,
+// the roll rate, the stage I burnout aim) with units, scales and bounds, and the constraints
+// (maximum dynamic pressure, q-alpha and q-beta over load relief, alpha at stage 0-I
+// separation, the park orbit at POI) with their bounds and tolerances. The objective is the
+// stage II propellant margin, maximised.
+//
+// Controls and constraints are in SI inside (rad/s, rad/s^2, m, m/s, Pa, Pa rad, rad, -); each
+// keeps the unit it was written in for reports.
+
+#include <string>
+#include <vector>
+
+#include "common/mission/mission.h"
+
+namespace titan::targeting {
+
+//! What a control sets.
+enum class ControlQuantity {
+  kRollRate,             //!< the roll maneuver's rate [rad/s]
+  kPitchRate,            //!< pitch rate of a stage 0 segment [rad/s]
+  kPitchAcceleration,    //!< pitch angular acceleration of a segment [rad/s^2]
+  kYawRate,              //!< yaw rate of a segment [rad/s]
+  kYawAcceleration,      //!< yaw angular acceleration of a segment [rad/s^2]
+  kStage1AimRadius,      //!< stage I burnout aim radius [m]
+  kStage1AimRadiusRate,  //!< stage I burnout aim radius rate [m/s]
+};
+
+//! The file name of a quantity ("roll_rate", "pitch_rate", ..., "stage1_aim_radius_rate").
+const char* ControlQuantityName(ControlQuantity quantity);
+
+struct ControlDefinition {
+  std::string name;
+  ControlQuantity quantity = ControlQuantity::kRollRate;
+  int segment = 0;           //!< 1-based stage 0 segment for the segment quantities, else 0
+  double lower = 0.0;        //!< [SI]
+  double upper = 0.0;        //!< [SI]
+  double scale = 1.0;        //!< [SI] typical magnitude, > 0
+  std::string unit;          //!< unit of the file, for reports
+  double unit_factor = 1.0;  //!< SI per unit of the file
+};
+
+//! What a constraint limits.
+enum class ConstraintQuantity {
+  kMaxDynamicPressure,  //!< max q over stage 0 [Pa]
+  kQAlpha,              //!< Kreisselmeier-Steinhauser bound of |q alpha| over load relief [Pa rad]
+  kQBeta,               //!< the same for |q beta| [Pa rad]
+  kAlphaAtSeparation,   //!< angle of attack at stage 0-I (SRM) separation [rad]
+  kSemiMajorAxis,       //!< of the orbit at POI [m]
+  kECosArgPerigee,      //!< e cos(omega) at POI [-]
+  kESinArgPerigee,      //!< e sin(omega) at POI [-]
+  kInclination,         //!< [rad]
+  kNode,                //!< longitude of the ascending node [rad]
+};
+
+//! The file name of a quantity ("max_dynamic_pressure", "q_alpha", ..., "node").
+const char* ConstraintQuantityName(ConstraintQuantity quantity);
+
+struct ConstraintDefinition {
+  std::string name;
+  ConstraintQuantity quantity = ConstraintQuantity::kMaxDynamicPressure;
+  double lower = 0.0;      //!< [SI], may be -inf
+  double upper = 0.0;      //!< [SI], may be +inf; lower == upper: equality
+  double tolerance = 0.0;  //!< [SI] > 0
+  std::string unit;        //!< unit of the file, for reports
+  double unit_factor = 1.0;
+};
+
+struct TargetingSpec {
+  std::vector<ControlDefinition> controls;
+  std::vector<ConstraintDefinition> constraints;
+  //! Kreisselmeier-Steinhauser parameter rho of the q-alpha and q-beta aggregates (> 0): the
+  //! aggregate of s_i = (q alpha_i / limit)^2 over the step ends in load relief is
+  //! max + ln(sum exp(rho (s_i - max))) / rho, which bounds the maximum from above by at most
+  //! ln(N) / rho and is smooth where peaks tie.
+  double ks_rho = 100.0;
+};
+
+//! The targeting section of the mission file `mission_dir`/mission.json. Throws
+//! std::invalid_argument naming file, field and reason: a missing section, an unknown quantity,
+//! a segment that the mission does not have, reversed bounds, a control whose mission value
+//! lies outside its bounds, a non-positive scale or tolerance, a duplicate name, more than 50
+//! controls or 22 constraints.
+TargetingSpec LoadTargetingSpec(const mission::Mission& mission);
+
+//! The control vector of a mission (SI, in spec order) as its data stand.
+std::vector<double> MissionControlValues(const mission::Mission& mission,
+                                         const TargetingSpec& spec);
+
+//! The steering and stage I aim with the controls x (SI, spec order) applied to the mission's.
+void ApplyControls(const TargetingSpec& spec, const std::vector<double>& x,
+                   mission::Stage0Steering* steering, mission::BurnoutAim* stage1_aim);
+
+}  // namespace titan::targeting

@@ -1,0 +1,66 @@
+#pragma once
+// The trajectory optimisation problem of a mission: its targeting spec's controls flown in the
+// 6-DOF (or 3-DOF) flight with a wind, the constraints measured on the flight, the stage II
+// propellant margin as the objective (maximised). Thread-safe: every evaluation flies its own
+// flight; the mission, wind and autopilot schedule are shared read-only.
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "common/environment/wind_profile.h"
+#include "common/gnc/autopilot.h"
+#include "common/mission/mission.h"
+#include "common/sim/flight3dof.h"
+#include "common/targeting/problem.h"
+#include "common/targeting/targeting_spec.h"
+
+namespace titan::targeting {
+
+enum class FlightModel { k6Dof, k3Dof };
+
+//! "6dof" or "3dof".
+const char* FlightModelName(FlightModel model);
+
+//! The constraint values of a flight (spec order, SI). Throws std::invalid_argument if the
+//! flight lacks what a constraint needs (a history for the load-relief aggregates, the SRM
+//! separation sample).
+Eigen::VectorXd ConstraintValues(const TargetingSpec& spec, const mission::Mission& mission,
+                                 const sim::FlightResult& flight);
+
+class TrajectoryProblem final : public Problem {
+ public:
+  //! All references must outlive the problem; wind may be null (calm), autopilot is used in
+  //! 6-DOF (null: designed once here). options: the flights' integrator and guidance options
+  //! (their steering and stage I aim are replaced by the controls).
+  TrajectoryProblem(const mission::Mission& mission, const TargetingSpec& spec,
+                    const environment::WindProfile* wind, FlightModel model,
+                    const sim::FlightOptions& options = {},
+                    const gnc::AutopilotSchedule* autopilot = nullptr);
+
+  const std::vector<ControlInfo>& controls() const override { return controls_; }
+  const std::vector<ConstraintInfo>& constraints() const override { return constraints_; }
+  //! Objective: the stage II propellant margin [kg]; a flight that does not reach the orbit is
+  //! an evaluation with ok = false and the flight's message.
+  Evaluation Evaluate(const Eigen::VectorXd& x) const override;
+
+  //! The flight of controls x (SI, spec order), with its history.
+  sim::FlightResult Fly(const Eigen::VectorXd& x) const;
+  //! The mission's own controls.
+  Eigen::VectorXd Seed() const;
+  const TargetingSpec& spec() const { return spec_; }
+  FlightModel model() const { return model_; }
+
+ private:
+  const mission::Mission& mission_;
+  TargetingSpec spec_;
+  const environment::WindProfile* wind_;
+  FlightModel model_;
+  sim::FlightOptions options_;
+  gnc::AutopilotSchedule designed_;
+  const gnc::AutopilotSchedule* autopilot_;
+  std::vector<ControlInfo> controls_;
+  std::vector<ConstraintInfo> constraints_;
+};
+
+}  // namespace titan::targeting
