@@ -1,6 +1,8 @@
-// titan-server: the long-running targeting server. This version announces itself on the status
-// topic (server id, version, missions, workers, load, uptime) once a second until SIGINT or
-// SIGTERM; serving targeting requests arrives with the service issues.
+// titan-server: the long-running targeting server. Loads every mission under --missions at
+// start-up, announces itself on the status topic once a second, accepts targeting requests,
+// runs them on --jobs worker threads and answers each requesting client with progress and one
+// result (docs/protocol.md). Stops cleanly on SIGINT or SIGTERM.
+// Exit codes: 0 stopped cleanly, 2 bad options or a mission that does not load, 1 other errors.
 
 #include <unistd.h>
 
@@ -10,14 +12,13 @@
 #include <iostream>
 #include <string>
 #include <thread>
-#include <vector>
 
 #include "common/util/command_line.h"
 #include "common/util/data_paths.h"
+#include "server/mission_catalog.h"
+#include "server/server.h"
+#include "server/server_log.h"
 #include "service/participant.h"
-#include "service/qos.h"
-#include "service/topics.h"
-#include "titanPubSubTypes.h"
 
 namespace {
 
@@ -28,25 +29,18 @@ void OnSignal(int /*signal*/) { g_stop = 1; }
 constexpr const char* kUsage =
     "Usage: titan-server [OPTIONS]\n"
     "\n"
-    "Long-running six-DOF targeting server over DDS: keeps mission data and fitted curves\n"
-    "warm, accepts targeting requests (wind profile, control seeds, options), runs trajectory\n"
-    "evaluations on worker threads and streams progress and results to clients.\n"
-    "This version announces itself on titan/server/status; requests arrive with the service.\n"
+    "Long-running trajectory targeting server over DDS: loads the missions once, accepts\n"
+    "targeting requests (mission, wind profile, control seeds, options) on\n"
+    "titan/targeting/request, runs them on worker threads (--jobs at a time, first in first\n"
+    "out) and sends each requesting client its progress and one result. Today it simulates\n"
+    "(3dof); optimisation and 6dof requests are rejected with a message.\n"
     "DDS settings come from FASTRTPS_DEFAULT_PROFILES_FILE (deploy/dds/loopback.xml keeps all\n"
-    "traffic on this machine). Stops cleanly on SIGINT or SIGTERM.\n"
+    "traffic on this machine). On SIGINT or SIGTERM it stops taking requests, answers the\n"
+    "queued ones CANCELLED, lets the running ones finish and exits 0.\n"
+    "Exit codes: 0 stopped cleanly, 1 runtime error, 2 bad options or a mission that does\n"
+    "not load.\n"
     "\n"
     "Options:\n";
-
-std::vector<std::string> ListMissions(const std::string& data_dir) {
-  std::vector<std::string> missions;
-  const std::filesystem::path dir = std::filesystem::path(data_dir) / "missions";
-  if (!std::filesystem::is_directory(dir)) return missions;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.is_directory()) missions.push_back(entry.path().filename().string());
-  }
-  std::sort(missions.begin(), missions.end());
-  return missions;
-}
 
 std::string DefaultServerId() {
   char host[256] = {};
@@ -54,16 +48,32 @@ std::string DefaultServerId() {
   return std::string(host[0] != '\0' ? host : "titan") + "-" + std::to_string(getpid());
 }
 
+long InRange(long value, long lo, long hi, const char* option) {
+  if (value < lo || value > hi) {
+    throw std::invalid_argument(std::string("option --") + option + ": " + std::to_string(value) +
+                                " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+  }
+  return value;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  titan::server::ServerOptions options;
+  std::string missions_dir;
+  titan::server::LogLevel level = titan::server::LogLevel::kInfo;
+  double run_for_s = 0.0;
   try {
     const titan::util::CommandLine cl(
         argc, argv, 1,
-        {{"domain", true, "DDS domain id, 0..232 (default: $TITAN_DDS_DOMAIN or 0)", "ID"},
+        {{"missions", true, "directory whose sub-directories are missions (default: bundled)",
+          "DIR"},
+         {"domain", true, "DDS domain id, 0..232 (default: $TITAN_DDS_DOMAIN or 0)", "ID"},
+         {"jobs", true, "jobs run at the same time, one worker thread each (default: 1)", "N"},
+         {"threads", true, "threads per job for parallel evaluations (default: 1)", "N"},
          {"server-id", true, "name announced on the status topic (default: host-pid)", "NAME"},
-         {"workers", true, "worker threads for trajectory evaluations (default: cores)", "N"},
-         {"data", true, "data directory with missions/ (default: bundled data)", "DIR"},
+         {"result-lifetime", true, "seconds a result stays available (default: 600)", "S"},
+         {"log-level", true, "error, warn, info or debug (default: info)", "LEVEL"},
          {"run-for", true, "stop after this many seconds (default: run until signalled)", "S"},
          {"help", false, "show this help", ""},
          {"version", false, "print the version", ""}});
@@ -78,55 +88,57 @@ int main(int argc, char** argv) {
     if (!cl.positional().empty()) {
       throw std::invalid_argument("unexpected argument '" + cl.positional().front() + "'");
     }
-    const int domain = titan::service::ResolveDomain(cl.GetInt("domain", -1));
-    const long workers =
-        cl.GetInt("workers", static_cast<long>(std::max(1u, std::thread::hardware_concurrency())));
-    if (workers < 1 || workers > 256) {
-      throw std::invalid_argument("option --workers: " + std::to_string(workers) +
-                                  " is outside 1..256");
+    options.domain = titan::service::ResolveDomain(cl.GetInt("domain", -1));
+    options.jobs = static_cast<int>(InRange(cl.GetInt("jobs", 1), 1, 256, "jobs"));
+    options.threads = static_cast<int>(InRange(cl.GetInt("threads", 1), 1, 256, "threads"));
+    options.result_lifetime_s = cl.GetDouble("result-lifetime", 600.0);
+    if (!(options.result_lifetime_s > 0.0)) {
+      throw std::invalid_argument("option --result-lifetime: must be > 0");
     }
-    const double run_for_s = cl.GetDouble("run-for", 0.0);
-    if (run_for_s < 0.0) throw std::invalid_argument("option --run-for: must be >= 0");
-    const std::string data_dir =
-        titan::util::ResolveDataDir(cl.GetString("data", ""), TITAN_DATA_DIR);
-    const std::string server_id = cl.GetString("server-id", DefaultServerId());
-    if (server_id.empty()) throw std::invalid_argument("option --server-id: must not be empty");
-
-    std::signal(SIGINT, OnSignal);
-    std::signal(SIGTERM, OnSignal);
-
-    titan::service::Participant participant(domain, "titan-server " + server_id);
-    auto* topic =
-        participant.Topic(titan::service::kStatusTopic,
-                          eprosima::fastdds::dds::TypeSupport(new titan::ServerStatusPubSubType()));
-    auto* writer = participant.Writer(topic, titan::service::StatusWriterQos());
-
-    titan::ServerStatus status;
-    status.server_id(server_id);
-    status.version(TITAN_VERSION);
-    status.missions(ListMissions(data_dir));
-    status.workers(static_cast<int32_t>(workers));
-    std::cerr << "titan-server " << server_id << ": domain " << domain << ", "
-              << status.missions().size() << " mission(s), " << workers << " worker(s)\n";
-
-    const auto start = std::chrono::steady_clock::now();
-    while (g_stop == 0) {
-      const double uptime =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (run_for_s > 0.0 && uptime >= run_for_s) break;
-      status.uptime_s(uptime);
-      status.queue_length(0);
-      status.running_jobs(0);
-      writer->write(&status);
-      for (int i = 0; i < 10 && g_stop == 0; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      }
+    run_for_s = cl.GetDouble("run-for", 0.0);
+    if (!(run_for_s >= 0.0)) throw std::invalid_argument("option --run-for: must be >= 0");
+    level = titan::server::ParseLogLevel(cl.GetString("log-level", "info"));
+    options.server_id = cl.GetString("server-id", DefaultServerId());
+    if (options.server_id.empty()) {
+      throw std::invalid_argument("option --server-id: must not be empty");
     }
-    writer->dispose(&status, eprosima::fastdds::dds::HANDLE_NIL);
-    std::cerr << "titan-server " << server_id << ": stopped\n";
-    return 0;
+    options.version = TITAN_VERSION;
+    missions_dir = cl.Has("missions")
+                       ? cl.GetString("missions", "")
+                       : titan::util::ResolveDataDir("", TITAN_DATA_DIR) + "/missions";
   } catch (const std::exception& e) {
     std::cerr << "titan-server: error: " << e.what() << "\n";
     return 2;
+  }
+
+  titan::server::Log log(level, std::cerr);
+  titan::server::MissionCatalog missions;
+  try {
+    missions = titan::server::MissionCatalog::Load(missions_dir);
+  } catch (const std::exception& e) {
+    log.Error(std::string("titan-server: cannot load the missions: ") + e.what());
+    return 2;
+  }
+
+  try {
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    titan::server::Server server(options, std::move(missions), log);
+    server.Start();
+    const auto start = std::chrono::steady_clock::now();
+    while (g_stop == 0) {
+      if (run_for_s > 0.0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+              run_for_s) {
+        break;
+      }
+      server.Tick();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    server.Stop();
+    return 0;
+  } catch (const std::exception& e) {
+    log.Error(std::string("titan-server: ") + e.what());
+    return 1;
   }
 }

@@ -74,8 +74,9 @@ dds::DataWriter* Participant::Writer(dds::Topic* topic, const dds::DataWriterQos
   return writer;
 }
 
-dds::DataReader* Participant::Reader(dds::Topic* topic, const dds::DataReaderQos& qos) {
-  dds::DataReader* reader = subscriber_->create_datareader(topic, qos);
+dds::DataReader* Participant::Reader(dds::TopicDescription* topic, const dds::DataReaderQos& qos,
+                                     dds::DataReaderListener* listener) {
+  dds::DataReader* reader = subscriber_->create_datareader(topic, qos, listener);
   if (reader == nullptr) {
     throw std::runtime_error("could not create a reader on " + topic->get_name());
   }

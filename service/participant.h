@@ -31,8 +31,10 @@ class Participant {
                                        eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::DataWriter* Writer(eprosima::fastdds::dds::Topic* topic,
                                              const eprosima::fastdds::dds::DataWriterQos& qos);
-  eprosima::fastdds::dds::DataReader* Reader(eprosima::fastdds::dds::Topic* topic,
-                                             const eprosima::fastdds::dds::DataReaderQos& qos);
+  eprosima::fastdds::dds::DataReader* Reader(
+      eprosima::fastdds::dds::TopicDescription* topic,
+      const eprosima::fastdds::dds::DataReaderQos& qos,
+      eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
 

@@ -1,9 +1,13 @@
 #include "common/mission/wind_file.h"
 
 #include <array>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
+
+#include "common/mission/sounding_file.h"
 
 namespace titan::mission {
 
@@ -69,6 +73,17 @@ environment::WindProfile WindProfileFromTable(const CsvTable& table,
 environment::WindProfile ReadWindProfile(const std::string& path,
                                          environment::WindInterpolation method) {
   return WindProfileFromTable(CsvTable::Read(path), method);
+}
+
+environment::WindProfile ReadWindFile(const std::string& path,
+                                      environment::WindInterpolation method) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the wind file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  if (LooksLikeSounding(content)) return SoundingWindProfile(content, path, method);
+  return WindProfileFromTable(CsvTable::Parse(content, path), method);
 }
 
 }  // namespace titan::mission

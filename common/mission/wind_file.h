@@ -29,6 +29,13 @@ environment::WindProfile ReadWindProfile(
     const std::string& path,
     environment::WindInterpolation method = environment::WindInterpolation::kMonotoneCubic);
 
+//! Reads a wind file in either format, detected by content: a University of Wyoming TEXT:LIST
+//! sounding (common/mission/sounding_file.h) if it holds that header line, else the CSV above.
+//! Errors name the file as the two readers do.
+environment::WindProfile ReadWindFile(
+    const std::string& path,
+    environment::WindInterpolation method = environment::WindInterpolation::kMonotoneCubic);
+
 //! The same from an already parsed table (e.g. text received over the wire).
 environment::WindProfile WindProfileFromTable(
     const CsvTable& table,

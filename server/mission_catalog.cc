@@ -1,0 +1,45 @@
+#include "server/mission_catalog.h"
+
+#include <filesystem>
+#include <stdexcept>
+#include <utility>
+
+namespace titan::server {
+
+MissionCatalog MissionCatalog::Load(const std::string& directory) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(directory)) {
+    throw std::invalid_argument("missions directory '" + directory + "' is not a directory");
+  }
+  std::vector<fs::path> dirs;
+  for (const auto& entry : fs::directory_iterator(directory)) {
+    if (entry.is_directory()) dirs.push_back(entry.path());
+  }
+  if (dirs.empty()) {
+    throw std::invalid_argument("missions directory '" + directory +
+                                "' holds no mission directory");
+  }
+  MissionCatalog catalog;
+  for (const auto& dir : dirs) {
+    catalog.Add(dir.filename().string(),
+                std::make_shared<const mission::Mission>(mission::LoadMission(dir.string())));
+  }
+  return catalog;
+}
+
+void MissionCatalog::Add(const std::string& name, std::shared_ptr<const mission::Mission> mission) {
+  missions_[name] = std::move(mission);
+}
+
+std::shared_ptr<const mission::Mission> MissionCatalog::Find(const std::string& name) const {
+  const auto it = missions_.find(name);
+  return it == missions_.end() ? nullptr : it->second;
+}
+
+std::vector<std::string> MissionCatalog::Names() const {
+  std::vector<std::string> names;
+  for (const auto& [name, mission] : missions_) names.push_back(name);
+  return names;
+}
+
+}  // namespace titan::server

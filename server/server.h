@@ -1,0 +1,110 @@
+#pragma once
+// The targeting server: DDS intake of requests and cancels, the job queue and its worker
+// threads, progress and results to the requesting client, the status announcement. The
+// request listener only validates and enqueues (or answers at once: REJECTED, a repeated
+// request id); the flights run on the workers. docs/protocol.md describes the protocol.
+
+#include <fastdds/rtps/common/SampleIdentity.h>
+
+#include <atomic>
+#include <chrono>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/job_queue.h"
+#include "server/mission_catalog.h"
+#include "server/server_log.h"
+#include "service/participant.h"
+#include "titan.h"
+
+namespace titan::server {
+
+struct ServerOptions {
+  std::string server_id;             //!< announced on the status topic; requests must name it
+  std::string version;               //!< announced on the status topic
+  int domain = 0;                    //!< DDS domain id
+  int jobs = 1;                      //!< jobs run at the same time (worker threads)
+  int threads = 1;                   //!< threads per job (parallel evaluations of an optimisation)
+  double result_lifetime_s = 600.0;  //!< [s] a result instance is unregistered this long after
+};
+
+class Server {
+ public:
+  Server(ServerOptions options, MissionCatalog missions, Log& log);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  //! Creates the DDS entities, starts the workers and announces readiness (status and log).
+  void Start();
+  //! Publishes the status once a second and unregisters results older than their lifetime;
+  //! call it often (every 100 ms or so).
+  void Tick();
+  //! Stops intake (later requests are REJECTED), answers the queued jobs CANCELLED, lets the
+  //! running ones finish, waits briefly for the results to be acknowledged and disposes the
+  //! status. Idempotent.
+  void Stop();
+
+ private:
+  enum class State { kQueued, kRunning, kFinished };
+  struct Record {
+    std::string client_id;
+    State state = State::kQueued;
+    eprosima::fastrtps::rtps::SampleIdentity request_identity;
+    std::chrono::steady_clock::time_point accepted{};
+    std::chrono::steady_clock::time_point started{};
+    std::chrono::steady_clock::time_point finished{};
+    std::optional<titan::Result> result;  //!< once finished
+  };
+
+  class RequestListener;
+  class CancelListener;
+
+  void OnRequest(const titan::TargetingRequest& request,
+                 const eprosima::fastrtps::rtps::SampleIdentity& identity);
+  void OnCancel(const titan::Cancel& cancel);
+  void Work();
+  void Finish(const std::string& request_id, titan::Result result);
+  void PublishProgress(const std::string& request_id, const std::string& client_id,
+                       const char* state, std::size_t queue_position, long evaluations,
+                       double elapsed_s, const eprosima::fastrtps::rtps::SampleIdentity& related);
+  void PublishResult(const titan::Result& result,
+                     const eprosima::fastrtps::rtps::SampleIdentity& related);
+  void PublishQueuePositions();
+  void PublishStatus();
+  double Seconds(std::chrono::steady_clock::time_point from) const;
+
+  ServerOptions options_;
+  MissionCatalog missions_;
+  Log& log_;
+  JobQueue queue_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_status_{};
+
+  std::mutex mutex_;  // records_ and running_
+  std::map<std::string, Record> records_;
+  int running_ = 0;
+  std::atomic<bool> stopping_{false};
+  bool started_ = false;
+  bool stopped_ = false;
+
+  // Listeners outlive the participant that calls them (members are destroyed in reverse).
+  std::unique_ptr<RequestListener> request_listener_;
+  std::unique_ptr<CancelListener> cancel_listener_;
+  std::unique_ptr<service::Participant> participant_;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* progress_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* result_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
+  titan::ServerStatus status_;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace titan::server
