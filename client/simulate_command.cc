@@ -45,7 +45,8 @@ int RunSimulate(int argc, const char* const* argv) {
   const util::CommandLine cl(
       argc, argv, 2,
       {{"mission", true, "mission directory (default: <data>/missions/titan4)", "DIR"},
-       {"wind", true, "wind profile CSV (default: <data>/winds/calm.csv)", "FILE"},
+       {"wind", true, "wind file, CSV or TEXT:LIST sounding (default: <data>/winds/calm.csv)",
+        "FILE"},
        {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
        {"model", true, "3dof (6dof arrives with the rotational dynamics)", "MODEL"},
        {"integrator", true, "rkl3, rk4 or cvodes (the tight reference; default: rkl3)", "NAME"},
@@ -89,7 +90,7 @@ int RunSimulate(int argc, const char* const* argv) {
   const std::string wind_file =
       cl.Has("wind") ? cl.GetString("wind", "") : data_dir() + "/winds/calm.csv";
   const auto mission = mission::LoadMission(mission_dir);
-  const auto wind = mission::ReadWindProfile(wind_file);
+  const auto wind = mission::ReadWindFile(wind_file);
   const std::string history_file = cl.GetString("history", "");
 
   const auto r = sim::Fly3Dof(mission, &wind, options, !history_file.empty());

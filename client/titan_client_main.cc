@@ -1,24 +1,15 @@
-// titan-client: the thin client of the targeting service. This version lists the servers that
-// announce themselves on the status topic; requests arrive with the service issues.
-// Exit codes: 0 success, 1 failure (e.g. DDS could not start), 2 bad usage, 3 no server answered.
+// titan-client: the thin client of the targeting service (docs/protocol.md).
+// Exit codes: 0 converged or simulated (status: servers found; cancel: cancelled), 1 not
+// converged, infeasible or failed, 2 bad input or rejected, 3 no server or a timeout,
+// 4 cancelled.
 
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <iostream>
-#include <map>
 #include <string>
-#include <thread>
 
+#include "client/client_commands.h"
 #include "common/util/command_line.h"
-#include "service/participant.h"
-#include "service/qos.h"
-#include "service/topics.h"
-#include "titanPubSubTypes.h"
 
 namespace {
-
-namespace dds = eprosima::fastdds::dds;
 
 constexpr const char* kUsage =
     "Usage: titan-client COMMAND [OPTIONS]\n"
@@ -26,58 +17,24 @@ constexpr const char* kUsage =
     "Thin client of titan-server over DDS (settings from FASTRTPS_DEFAULT_PROFILES_FILE).\n"
     "\n"
     "Commands:\n"
-    "  status     list the servers announcing themselves, with their missions and load\n"
+    "  status       list the servers announcing themselves, with their missions and load\n"
+    "  simulate     fly a mission on the least loaded server (or --server) with a wind file:\n"
+    "               progress while it runs, then the events, injection conditions, margin and\n"
+    "               loads (--json: the result as JSON; --out FILE: the full result JSON)\n"
+    "  optimize     send an optimisation request (--seeds NAME=VALUE,...)\n"
+    "  cancel ID    cancel a request: a queued one is removed and answered CANCELLED; a\n"
+    "               running simulation finishes\n"
     "\n"
-    "Exit codes: 0 success, 1 failure, 2 bad usage, 3 no server found within --timeout.\n"
+    "Wind files (--wind): the project's CSV (data/winds/*.csv) or a University of Wyoming\n"
+    "TEXT:LIST upper-air sounding, detected by content (docs/protocol.md). No --wind: calm.\n"
+    "Progress goes to stderr: a line redrawn in place on a terminal, else one JSON object per\n"
+    "line. Interrupting a waiting simulate sends a cancel.\n"
+    "\n"
+    "Exit codes: 0 converged or simulated (status: a server answered; cancel: cancelled),\n"
+    "1 not converged, infeasible or failed, 2 bad input or rejected, 3 no server or a\n"
+    "timeout, 4 cancelled.\n"
     "\n"
     "Options:\n";
-
-int RunStatus(const titan::util::CommandLine& cl) {
-  const int domain = titan::service::ResolveDomain(cl.GetInt("domain", -1));
-  const double timeout_s = cl.GetDouble("timeout", 5.0);
-  if (timeout_s <= 0.0) throw std::invalid_argument("option --timeout: must be > 0");
-  // After the first server answers, keep listening briefly so that every live server is seen.
-  const double settle_s = std::min(1.5, timeout_s);
-
-  titan::service::Participant participant(domain, "titan-client status");
-  auto* topic = participant.Topic(titan::service::kStatusTopic,
-                                  dds::TypeSupport(new titan::ServerStatusPubSubType()));
-  auto* reader = participant.Reader(topic, titan::service::StatusReaderQos());
-
-  std::map<std::string, titan::ServerStatus> servers;
-  const auto start = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point first_seen{};
-  for (;;) {
-    titan::ServerStatus sample;
-    dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) {
-        if (servers.empty()) first_seen = std::chrono::steady_clock::now();
-        servers[sample.server_id()] = sample;
-      }
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (!servers.empty() && std::chrono::duration<double>(now - first_seen).count() >= settle_s) {
-      break;
-    }
-    if (std::chrono::duration<double>(now - start).count() >= timeout_s) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  if (servers.empty()) {
-    std::cerr << "titan-client: no server answered on domain " << domain << " within " << timeout_s
-              << " s\n";
-    return 3;
-  }
-  std::printf("%-28s %-8s %7s %6s %7s %9s  %s\n", "server", "version", "workers", "queue",
-              "running", "uptime_s", "missions");
-  for (const auto& [id, s] : servers) {
-    std::string missions;
-    for (const auto& m : s.missions()) missions += (missions.empty() ? "" : ",") + m;
-    std::printf("%-28s %-8s %7d %6d %7d %9.1f  %s\n", id.c_str(), s.version().c_str(), s.workers(),
-                s.queue_length(), s.running_jobs(), s.uptime_s(), missions.c_str());
-  }
-  return 0;
-}
 
 }  // namespace
 
@@ -86,7 +43,26 @@ int main(int argc, char** argv) {
     const titan::util::CommandLine cl(
         argc, argv, 1,
         {{"domain", true, "DDS domain id, 0..232 (default: $TITAN_DDS_DOMAIN or 0)", "ID"},
-         {"timeout", true, "seconds to wait for a server (default: 5)", "S"},
+         {"timeout", true, "seconds to wait for a server (default: 5 status/cancel, 10 others)",
+          "S"},
+         {"mission", true, "mission name on the server (default: titan4)", "NAME"},
+         {"wind", true, "wind file, CSV or TEXT:LIST sounding (default: calm)", "FILE"},
+         {"model", true, "3dof or 6dof (default: 3dof)", "MODEL"},
+         {"history-interval", true, "time history every S seconds of flight (default: none)", "S"},
+         {"out", true, "write the full result JSON to this file", "FILE"},
+         {"server", true, "server id to send to (default: the least loaded)", "ID"},
+         {"json", false, "print the result as one JSON object instead of the report", ""},
+         {"wait", true, "give up after S seconds without a result (default: wait)", "S"},
+         {"seeds", true, "optimize: control seeds NAME=VALUE,NAME=VALUE", "LIST"},
+         {"max-iterations", true, "optimize: iteration limit (default: 50)", "N"},
+         {"max-time", true, "optimize: time limit in seconds (default: none)", "S"},
+         {"tolerance", true, "optimize: convergence tolerance (default: 1e-6)", "X"},
+         {"gradient", true, "optimize: nave, forward or central (default: nave)", "NAME"},
+         {"request-id", true,
+          "request id (default: <client id>-1); re-sending an id with the "
+          "same --client-id is answered from the existing job",
+          "ID"},
+         {"client-id", true, "client id (default: host-pid-random)", "ID"},
          {"help", false, "show this help", ""},
          {"version", false, "print the version", ""}});
     if (cl.Has("help")) {
@@ -102,7 +78,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string& command = cl.positional().front();
-    if (command == "status" && cl.positional().size() == 1) return RunStatus(cl);
+    if (command == "status" && cl.positional().size() == 1) return titan::client::RunStatus(cl);
+    if (command == "simulate") return titan::client::RunSubmit(cl, false);
+    if (command == "optimize") return titan::client::RunSubmit(cl, true);
+    if (command == "cancel") return titan::client::RunCancel(cl);
     std::cerr << "titan-client: unknown command '" << command << "' (see --help)\n";
     return 2;
   } catch (const std::invalid_argument& e) {

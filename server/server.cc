@@ -264,9 +264,17 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
     r.request_identity = identity;
   }
   std::size_t position = 0;
-  try {
-    position = queue_.Push(std::move(job));
-  } catch (const std::logic_error&) {
+  {
+    // The worker that pops this job waits for this lock, so QUEUED goes out before RUNNING.
+    const std::lock_guard intake(intake_mutex_);
+    try {
+      position = queue_.Push(std::move(job));
+    } catch (const std::logic_error&) {
+      position = 0;
+    }
+    if (position > 0) PublishProgress(id, client, "QUEUED", position, 0, 0.0, identity);
+  }
+  if (position == 0) {
     {
       const std::lock_guard lock(mutex_);
       records_.erase(id);
@@ -277,7 +285,6 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
   log_.Info("request " + id + " from " + client + ": queued at position " +
             std::to_string(position) + " (" + request.mission() + ", " + request.options().model() +
             ", " + std::to_string(request.wind().size()) + " wind rows)");
-  PublishProgress(id, client, "QUEUED", position, 0, 0.0, identity);
 }
 
 void Server::OnCancel(const titan::Cancel& cancel) {
@@ -343,6 +350,7 @@ void Server::PublishQueuePositions() {
 
 void Server::Work() {
   while (std::optional<Job> job = queue_.Pop()) {
+    { const std::lock_guard intake(intake_mutex_); }  // its QUEUED progress is out
     const auto started = Clock::now();
     SampleIdentity related;
     {

@@ -87,7 +87,8 @@ class Server {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_status_{};
 
-  std::mutex mutex_;  // records_ and running_
+  std::mutex mutex_;         // records_ and running_
+  std::mutex intake_mutex_;  // a job's QUEUED progress goes out before its RUNNING
   std::map<std::string, Record> records_;
   int running_ = 0;
   std::atomic<bool> stopping_{false};

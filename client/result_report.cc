@@ -1,0 +1,133 @@
+#include "client/result_report.h"
+
+#include <numbers>
+#include <string>
+
+namespace titan::client {
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kNmi = 1852.0;
+constexpr double kLb = 0.45359237;
+constexpr double kPsf = 47.880258980335843;
+
+}  // namespace
+
+int ExitCodeOf(const std::string& status) {
+  if (status == "CONVERGED" || status == "SIMULATED") return 0;
+  if (status == "REJECTED") return 2;
+  if (status == "CANCELLED") return 4;
+  return 1;
+}
+
+util::Json ResultJson(const titan::Result& r, const ClientTimings& timings) {
+  util::Json j = util::Json::Object();
+  j["request_id"] = r.request_id();
+  j["client_id"] = r.client_id();
+  j["server_id"] = r.server_id();
+  j["status"] = r.status();
+  j["message"] = r.message();
+  j["model"] = r.model();
+  if (r.has_flight()) {
+    util::Json events = util::Json::Array();
+    for (const auto& e : r.events()) {
+      util::Json ej = util::Json::Object();
+      ej["name"] = e.name();
+      ej["time_s"] = e.time_s();
+      events.push_back(std::move(ej));
+    }
+    j["events"] = std::move(events);
+    const auto& p = r.poi();
+    util::Json pj = util::Json::Object();
+    pj["time_s"] = p.time_s();
+    pj["perigee_alt_nmi"] = p.perigee_altitude_m() / kNmi;
+    pj["apogee_alt_nmi"] = p.apogee_altitude_m() / kNmi;
+    pj["inclination_deg"] = p.inclination_rad() * kDeg;
+    pj["raan_deg"] = p.node_rad() * kDeg;
+    pj["arg_perigee_deg"] = p.arg_perigee_rad() * kDeg;
+    pj["radius_m"] = p.radius_m();
+    pj["speed_mps"] = p.speed_mps();
+    pj["flight_path_angle_deg"] = p.flight_path_angle_rad() * kDeg;
+    j["poi"] = std::move(pj);
+    j["margin_lb"] = r.margin_kg() / kLb;
+    j["max_q_psf"] = r.max_q_pa() / kPsf;
+    j["max_qalpha_psf_deg"] = r.max_q_alpha_pa_rad() / kPsf * kDeg;
+    j["max_qbeta_psf_deg"] = r.max_q_beta_pa_rad() / kPsf * kDeg;
+  }
+  util::Json controls = util::Json::Array();
+  for (const auto& c : r.controls()) {
+    util::Json cj = util::Json::Object();
+    cj["name"] = c.name();
+    cj["value"] = c.value();
+    controls.push_back(std::move(cj));
+  }
+  j["controls"] = std::move(controls);
+  util::Json constraints = util::Json::Array();
+  for (const auto& c : r.constraints()) {
+    util::Json cj = util::Json::Object();
+    cj["name"] = c.name();
+    cj["value"] = c.value();
+    cj["lower"] = c.lower();
+    cj["upper"] = c.upper();
+    cj["satisfied"] = c.satisfied();
+    constraints.push_back(std::move(cj));
+  }
+  j["constraints"] = std::move(constraints);
+  j["objective"] = r.objective();
+  j["iterations"] = r.iterations();
+  j["evaluations"] = r.evaluations();
+  util::Json t = util::Json::Object();
+  t["queue_s"] = r.queue_s();
+  t["run_s"] = r.run_s();
+  j["timings"] = std::move(t);
+  if (!r.history().empty()) {
+    util::Json rows = util::Json::Array();
+    for (const auto& h : r.history()) {
+      util::Json hj = util::Json::Object();
+      hj["t_s"] = h.t_s();
+      hj["altitude_m"] = h.altitude_m();
+      hj["mach"] = h.mach();
+      hj["q_pa"] = h.q_pa();
+      hj["alpha_deg"] = h.alpha_rad() * kDeg;
+      hj["beta_deg"] = h.beta_rad() * kDeg;
+      hj["thrust_n"] = h.thrust_n();
+      hj["mass_kg"] = h.mass_kg();
+      rows.push_back(std::move(hj));
+    }
+    j["history"] = std::move(rows);
+  }
+  util::Json c = util::Json::Object();
+  c["progress_messages"] = timings.progress_messages;
+  c["first_progress_s"] = timings.first_progress_s;
+  c["round_trip_s"] = timings.round_trip_s;
+  j["client"] = std::move(c);
+  return j;
+}
+
+void PrintReport(const titan::Result& r, std::FILE* out) {
+  std::fprintf(out, "Request %s on server %s: %s%s%s\n", r.request_id().c_str(),
+               r.server_id().c_str(), r.status().c_str(), r.message().empty() ? "" : ": ",
+               r.message().c_str());
+  if (!r.has_flight()) return;
+  std::fprintf(out, "\n%-26s %10s\n", "event", "time_s");
+  for (const auto& e : r.events())
+    std::fprintf(out, "%-26s %10.3f\n", e.name().c_str(), e.time_s());
+  const auto& p = r.poi();
+  std::fprintf(out,
+               "\nInjection (t = %.3f s): perigee %.3f nmi, apogee %.3f nmi, inclination %.3f "
+               "deg,\n  node %.3f deg, argument of perigee %.3f deg, radius %.1f m, speed %.3f "
+               "m/s,\n  flight-path angle %.4f deg\n",
+               p.time_s(), p.perigee_altitude_m() / kNmi, p.apogee_altitude_m() / kNmi,
+               p.inclination_rad() * kDeg, p.node_rad() * kDeg, p.arg_perigee_rad() * kDeg,
+               p.radius_m(), p.speed_mps(), p.flight_path_angle_rad() * kDeg);
+  std::fprintf(out,
+               "Stage II propellant margin %.1f lb; max q %.1f psf; max |q alpha| %.0f psf deg; "
+               "max |q beta| %.0f psf deg\n",
+               r.margin_kg() / kLb, r.max_q_pa() / kPsf, r.max_q_alpha_pa_rad() / kPsf * kDeg,
+               r.max_q_beta_pa_rad() / kPsf * kDeg);
+  std::fprintf(out, "%d evaluation(s); queued %.3f s, ran %.3f s on the server\n", r.evaluations(),
+               r.queue_s(), r.run_s());
+}
+
+}  // namespace titan::client

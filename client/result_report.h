@@ -1,0 +1,30 @@
+#pragma once
+// A titan::Result for people and for files: the JSON object of `--json` and `--out` (feet,
+// pounds, nautical miles, psf and degrees at this edge, as titan-top simulate --json writes
+// them, so the two compare field for field) and the printed report.
+
+#include <cstdio>
+
+#include "common/util/json.h"
+#include "titan.h"
+
+namespace titan::client {
+
+//! What the client measured while waiting (added to the JSON under "client").
+struct ClientTimings {
+  long progress_messages = 0;    //!< progress messages received before the result
+  double first_progress_s = -1;  //!< [s] request written to first progress (-1: none)
+  double round_trip_s = 0.0;     //!< [s] request written to result received
+};
+
+util::Json ResultJson(const titan::Result& result, const ClientTimings& timings);
+
+//! Events table, injection conditions, margin and loads (flight results), or the status and
+//! message; to `out`.
+void PrintReport(const titan::Result& result, std::FILE* out);
+
+//! Exit code of a result status: 0 CONVERGED or SIMULATED, 1 NOT_CONVERGED, INFEASIBLE or
+//! FAILED, 2 REJECTED, 4 CANCELLED (1 for an unknown status).
+int ExitCodeOf(const std::string& status);
+
+}  // namespace titan::client

@@ -1,0 +1,80 @@
+#include "client/server_directory.h"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <thread>
+#include <tuple>
+
+#include "service/qos.h"
+#include "service/topics.h"
+#include "titanPubSubTypes.h"
+
+namespace titan::client {
+
+namespace dds = eprosima::fastdds::dds;
+
+ServerDirectory::ServerDirectory(service::Participant& participant) {
+  auto* topic = participant.Topic(service::kStatusTopic,
+                                  dds::TypeSupport(new titan::ServerStatusPubSubType()));
+  reader_ = participant.Reader(topic, service::StatusReaderQos());
+}
+
+void ServerDirectory::Update() {
+  titan::ServerStatus sample;
+  dds::SampleInfo info;
+  while (reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data && info.instance_state == dds::ALIVE_INSTANCE_STATE) {
+      servers_[sample.server_id()] = sample;
+      continue;
+    }
+    if (info.instance_state != dds::ALIVE_INSTANCE_STATE) {
+      // The key of a disposed or lost instance.
+      titan::ServerStatus key;
+      if (reader_->get_key_value(&key, info.instance_handle) == ReturnCode_t::RETCODE_OK) {
+        servers_.erase(key.server_id());
+      }
+    }
+  }
+}
+
+bool ServerDirectory::WaitForServers(const std::string& server_id, double timeout_s,
+                                     double settle_s) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  std::optional<Clock::time_point> first_seen;
+  for (;;) {
+    Update();
+    const auto now = Clock::now();
+    const bool found = server_id.empty() ? !servers_.empty() : IsLive(server_id);
+    if (found && !first_seen) first_seen = now;
+    if (found && (!server_id.empty() ||
+                  std::chrono::duration<double>(now - *first_seen).count() >= settle_s)) {
+      return true;
+    }
+    if (std::chrono::duration<double>(now - start).count() >= timeout_s) return found;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+std::optional<titan::ServerStatus> ServerDirectory::Pick(const std::string& server_id,
+                                                         const std::string& mission) const {
+  if (!server_id.empty()) {
+    const auto it = servers_.find(server_id);
+    if (it == servers_.end()) return std::nullopt;
+    return it->second;
+  }
+  const titan::ServerStatus* best = nullptr;
+  auto rank = [&mission](const titan::ServerStatus& s) {
+    bool has_mission = false;
+    for (const auto& m : s.missions()) has_mission = has_mission || m == mission;
+    const double load = static_cast<double>(s.queue_length() + s.running_jobs()) /
+                        static_cast<double>(std::max(1, s.workers()));
+    return std::make_tuple(has_mission ? 0 : 1, load, s.server_id());
+  };
+  for (const auto& [id, s] : servers_) {
+    if (best == nullptr || rank(s) < rank(*best)) best = &s;
+  }
+  if (best == nullptr) return std::nullopt;
+  return *best;
+}
+
+}  // namespace titan::client

@@ -1,0 +1,328 @@
+// titan-client simulate / optimize: sends one targeting request to the least loaded server (or
+// --server), shows its progress and reports its result.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "client/client_commands.h"
+#include "client/reader_wakeup.h"
+#include "client/result_report.h"
+#include "client/server_directory.h"
+#include "common/mission/wind_file.h"
+#include "common/util/json.h"
+#include "service/client_filter.h"
+#include "service/participant.h"
+#include "service/qos.h"
+#include "service/topics.h"
+#include "titanPubSubTypes.h"
+
+namespace titan::client {
+
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_interrupts = 0;  // set by the signal handler only
+
+void OnInterrupt(int /*signal*/) { g_interrupts = g_interrupts + 1; }
+
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string NewClientId() {
+  char host[128] = {};
+  if (gethostname(host, sizeof(host) - 1) != 0 || host[0] == '\0') std::snprintf(host, 6, "titan");
+  std::random_device random;
+  char tail[16];
+  std::snprintf(tail, sizeof(tail), "%08x", static_cast<unsigned>(random()));
+  return std::string(host) + "-" + std::to_string(getpid()) + "-" + tail;
+}
+
+// The wind file's rows in SI (a calm profile when no file is given).
+std::vector<titan::WindRow> WindRows(const std::string& path) {
+  std::vector<titan::WindRow> rows;
+  auto add = [&rows](double altitude, double speed, double direction) {
+    titan::WindRow row;
+    row.altitude_m(altitude);
+    row.speed_mps(speed);
+    row.direction_deg(direction);
+    rows.push_back(row);
+  };
+  if (path.empty()) {
+    add(0.0, 0.0, 0.0);
+    add(100000.0, 0.0, 0.0);
+    return rows;
+  }
+  const auto profile = mission::ReadWindFile(path);
+  for (const auto& r : profile.rows()) add(r.altitude, r.speed, r.direction_deg);
+  return rows;
+}
+
+// "name=value,name=value" -> seeds.
+std::vector<titan::ControlSeed> ParseSeeds(const std::string& text) {
+  std::vector<titan::ControlSeed> seeds;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("option --seeds: '" + item + "' is not NAME=VALUE");
+    }
+    titan::ControlSeed seed;
+    seed.name(item.substr(0, eq));
+    const std::string value = item.substr(eq + 1);
+    char* end = nullptr;
+    seed.value(std::strtod(value.c_str(), &end));
+    if (value.empty() || *end != '\0') {
+      throw std::invalid_argument("option --seeds: '" + value + "' of " + seed.name() +
+                                  " is not a number");
+    }
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+util::Json ProgressJson(const titan::Progress& p, double received_s) {
+  util::Json j = util::Json::Object();
+  j["request_id"] = p.request_id();
+  j["server_id"] = p.server_id();
+  j["state"] = p.state();
+  j["queue_position"] = p.queue_position();
+  j["iteration"] = p.iteration();
+  j["objective"] = p.objective();
+  j["max_constraint_violation"] = p.max_constraint_violation();
+  j["step_norm"] = p.step_norm();
+  j["evaluations"] = p.evaluations();
+  j["elapsed_s"] = p.elapsed_s();
+  j["received_s"] = received_s;
+  return j;
+}
+
+std::string ProgressLine(const titan::Progress& p) {
+  char line[256];
+  if (p.state() == "QUEUED") {
+    std::snprintf(line, sizeof(line), "%s on %s: QUEUED, position %d, %.1f s",
+                  p.request_id().c_str(), p.server_id().c_str(), p.queue_position(), p.elapsed_s());
+  } else if (p.iteration() > 0) {
+    std::snprintf(line, sizeof(line),
+                  "%s on %s: %s, iteration %d, objective %.6g, violation %.3g, step %.3g, %d "
+                  "evaluations, %.1f s",
+                  p.request_id().c_str(), p.server_id().c_str(), p.state().c_str(), p.iteration(),
+                  p.objective(), p.max_constraint_violation(), p.step_norm(), p.evaluations(),
+                  p.elapsed_s());
+  } else {
+    std::snprintf(line, sizeof(line), "%s on %s: %s, %d evaluation(s), %.1f s",
+                  p.request_id().c_str(), p.server_id().c_str(), p.state().c_str(), p.evaluations(),
+                  p.elapsed_s());
+  }
+  return line;
+}
+
+template <typename Entity, typename Status>
+bool WaitMatched(Entity* entity, ReturnCode_t (Entity::*get)(Status&) const, double timeout_s,
+                 Clock::time_point start) {
+  for (;;) {
+    Status status;
+    (entity->*get)(status);
+    if (status.current_count > 0) return true;
+    if (Since(start) >= timeout_s) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+}  // namespace
+
+int RunSubmit(const util::CommandLine& cl, bool optimize) {
+  const char* command = optimize ? "optimize" : "simulate";
+  if (cl.positional().size() != 1) {
+    throw std::invalid_argument(std::string(command) + ": unexpected argument '" +
+                                cl.positional()[1] + "'");
+  }
+  const int domain = service::ResolveDomain(cl.GetInt("domain", -1));
+  const double timeout_s = cl.GetDouble("timeout", 10.0);
+  if (!(timeout_s > 0.0)) throw std::invalid_argument("option --timeout: must be > 0");
+  const double wait_s = cl.GetDouble("wait", 0.0);
+  if (!(wait_s >= 0.0)) throw std::invalid_argument("option --wait: must be >= 0");
+  const std::string mission = cl.GetString("mission", "titan4");
+  const std::string wanted_server = cl.GetString("server", "");
+  const std::string out_file = cl.GetString("out", "");
+  const bool json = cl.Has("json");
+
+  titan::TargetingRequest request;
+  const std::string client_id = cl.GetString("client-id", NewClientId());
+  if (client_id.empty()) throw std::invalid_argument("option --client-id: must not be empty");
+  request.client_id(client_id);
+  request.request_id(cl.GetString("request-id", client_id + "-1"));
+  if (request.request_id().empty()) {
+    throw std::invalid_argument("option --request-id: must not be empty");
+  }
+  request.mission(mission);
+  request.wind(WindRows(cl.GetString("wind", "")));
+  request.seeds(ParseSeeds(cl.GetString("seeds", "")));
+  titan::RequestOptions options;
+  options.model(cl.GetString("model", "3dof"));
+  options.gradient_method(optimize ? cl.GetString("gradient", "nave") : "");
+  options.simulate_only(!optimize);
+  options.max_iterations(static_cast<int32_t>(cl.GetInt("max-iterations", optimize ? 50 : 0)));
+  options.max_time_s(cl.GetDouble("max-time", 0.0));
+  options.tolerance(cl.GetDouble("tolerance", optimize ? 1e-6 : 0.0));
+  options.history_interval_s(cl.GetDouble("history-interval", 0.0));
+  if (!(options.history_interval_s() >= 0.0)) {
+    throw std::invalid_argument("option --history-interval: must be >= 0");
+  }
+  options.cancel_on_disconnect(false);
+  request.options(options);
+
+  const auto start = Clock::now();
+  service::Participant participant(domain, "titan-client " + client_id);
+  ServerDirectory directory(participant);
+  if (!directory.WaitForServers(wanted_server, timeout_s, 0.5)) {
+    std::cerr << "titan-client: " << (wanted_server.empty() ? "no server" : wanted_server)
+              << " answered on domain " << domain << " within " << timeout_s << " s\n";
+    return 3;
+  }
+  const auto server = directory.Pick(wanted_server, mission);
+  if (!server) {
+    std::cerr << "titan-client: no server to send to\n";
+    return 3;
+  }
+  const std::string server_id = server->server_id();
+  request.target_server_id(server_id);
+
+  service::RegisterClientIdFilter(participant.get());
+  auto* request_topic = participant.Topic(
+      service::kRequestTopic, dds::TypeSupport(new titan::TargetingRequestPubSubType()));
+  auto* progress_topic =
+      participant.Topic(service::kProgressTopic, dds::TypeSupport(new titan::ProgressPubSubType()));
+  auto* result_topic =
+      participant.Topic(service::kResultTopic, dds::TypeSupport(new titan::ResultPubSubType()));
+  auto* cancel_topic =
+      participant.Topic(service::kCancelTopic, dds::TypeSupport(new titan::CancelPubSubType()));
+  ReaderWakeup wakeup;
+  auto* progress_reader =
+      participant.Reader(service::ClientFilteredTopic(participant.get(), progress_topic, client_id),
+                         service::ProgressReaderQos(), &wakeup);
+  auto* result_reader =
+      participant.Reader(service::ClientFilteredTopic(participant.get(), result_topic, client_id),
+                         service::ResultReaderQos(), &wakeup);
+  auto* request_writer = participant.Writer(request_topic, service::RequestWriterQos());
+  auto* cancel_writer = participant.Writer(cancel_topic, service::CancelWriterQos());
+
+  const bool matched =
+      WaitMatched(request_writer, &dds::DataWriter::get_publication_matched_status, timeout_s,
+                  start) &&
+      WaitMatched(progress_reader, &dds::DataReader::get_subscription_matched_status, timeout_s,
+                  start) &&
+      WaitMatched(result_reader, &dds::DataReader::get_subscription_matched_status, timeout_s,
+                  start);
+  if (!matched) {
+    std::cerr << "titan-client: server " << server_id << " did not connect within " << timeout_s
+              << " s\n";
+    return 3;
+  }
+
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto sent = Clock::now();
+  if (!request_writer->write(&request)) {
+    std::cerr << "titan-client: the request could not be written\n";
+    return 1;
+  }
+  if (tty) std::fprintf(stderr, "%s sent to %s", request.request_id().c_str(), server_id.c_str());
+
+  ClientTimings timings;
+  bool cancel_sent = false;
+  bool running_seen = false;
+  std::optional<titan::Result> result;
+  while (!result) {
+    wakeup.Wait(std::chrono::milliseconds(100));
+    titan::Progress progress;
+    dds::SampleInfo info;
+    while (progress_reader->take_next_sample(&progress, &info) == ReturnCode_t::RETCODE_OK) {
+      // The filter already passes only this client's messages; the check keeps that true with
+      // a server or DDS implementation that does not filter.
+      if (!info.valid_data || progress.client_id() != client_id ||
+          progress.request_id() != request.request_id()) {
+        continue;
+      }
+      // With several workers a QUEUED position update may overtake RUNNING: keep the latest.
+      if (progress.state() == "QUEUED" && running_seen) continue;
+      running_seen = running_seen || progress.state() != "QUEUED";
+      const double received = Since(sent);
+      if (timings.progress_messages++ == 0) timings.first_progress_s = received;
+      if (tty) {
+        std::fprintf(stderr, "\r\033[K%s", ProgressLine(progress).c_str());
+      } else {
+        std::fprintf(stderr, "%s\n", ProgressJson(progress, received).Dump(0).c_str());
+      }
+      std::fflush(stderr);
+    }
+    titan::Result sample;
+    while (result_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && sample.client_id() == client_id &&
+          sample.request_id() == request.request_id()) {
+        timings.round_trip_s = Since(sent);
+        result = sample;
+      }
+    }
+    if (result) break;
+    directory.Update();
+    if (!directory.IsLive(server_id)) {
+      if (tty) std::fprintf(stderr, "\n");
+      std::cerr << "titan-client: server " << server_id << " went away before answering\n";
+      return 3;
+    }
+    if (g_interrupts > 0 && !cancel_sent) {
+      titan::Cancel cancel;
+      cancel.request_id(request.request_id());
+      cancel.client_id(client_id);
+      cancel_writer->write(&cancel);
+      cancel_sent = true;
+      std::fprintf(stderr,
+                   "%scancel of %s sent (a running simulation finishes; interrupt "
+                   "again to stop waiting)\n",
+                   tty ? "\n" : "", request.request_id().c_str());
+    }
+    if (g_interrupts > 1) return 4;
+    if (wait_s > 0.0 && Since(sent) >= wait_s) {
+      if (tty) std::fprintf(stderr, "\n");
+      std::cerr << "titan-client: no result from " << server_id << " within " << wait_s << " s\n";
+      return 3;
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  const util::Json j = ResultJson(*result, timings);
+  if (!out_file.empty()) j.WriteFile(out_file);
+  if (json) {
+    std::cout << j.Dump() << "\n";
+  } else {
+    PrintReport(*result, stdout);
+    std::fflush(stdout);
+  }
+  const int code = ExitCodeOf(result->status());
+  if (result->status() == "REJECTED") {
+    std::cerr << "titan-client: rejected by " << server_id << ": " << result->message() << "\n";
+  } else if (code != 0) {
+    std::cerr << "titan-client: " << result->status() << ": " << result->message() << "\n";
+  }
+  return code;
+}
+
+}  // namespace titan::client
