@@ -11,12 +11,12 @@
 namespace titan::server {
 
 struct Job {
-  std::string request_id;
-  std::string client_id;
-  std::string mission_name;
-  std::shared_ptr<const mission::Mission> mission;
-  std::shared_ptr<const environment::WindProfile> wind;
-  std::string model;                                 //!< "3dof"
+  std::string request_id{};
+  std::string client_id{};
+  std::string mission_name{};
+  std::shared_ptr<const mission::Mission> mission{};
+  std::shared_ptr<const environment::WindProfile> wind{};
+  std::string model{};                               //!< "3dof"
   bool simulate_only = true;                         //!< false: optimise (not available yet)
   double history_interval_s = 0.0;                   //!< [s] 0: no time history
   std::chrono::steady_clock::time_point accepted{};  //!< when the server accepted it

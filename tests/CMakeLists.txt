@@ -1,8 +1,15 @@
 include(GoogleTest)
 # Unit tests mirror common/: tests/unit/<layer>/<name>_test.cc, one binary for all of them.
+# tests/unit/server/ tests the server's logic without DDS traffic and needs titan_server_lib.
 file(GLOB_RECURSE TITAN_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
+if(NOT TITAN_BUILD_SERVICE)
+  list(FILTER TITAN_UNIT_TESTS EXCLUDE REGEX "/unit/server/")
+endif()
 add_executable(titan_unit_tests ${TITAN_UNIT_TESTS})
 target_link_libraries(titan_unit_tests PRIVATE titan::core GTest::gtest GTest::gmock GTest::gtest_main titan_warnings)
+if(TITAN_BUILD_SERVICE)
+  target_link_libraries(titan_unit_tests PRIVATE titan_server_lib)
+endif()
 target_compile_definitions(titan_unit_tests PRIVATE TITAN_DATA_DIR="${TITAN_DATA_DIR}")
 gtest_discover_tests(titan_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
