@@ -101,6 +101,7 @@ util::Json ResultJson(const titan::Result& r, const ClientTimings& timings) {
   c["progress_messages"] = timings.progress_messages;
   c["first_progress_s"] = timings.first_progress_s;
   c["round_trip_s"] = timings.round_trip_s;
+  c["foreign_messages"] = timings.foreign_messages;
   j["client"] = std::move(c);
   return j;
 }

@@ -15,6 +15,9 @@ struct ClientTimings {
   long progress_messages = 0;    //!< progress messages received before the result
   double first_progress_s = -1;  //!< [s] request written to first progress (-1: none)
   double round_trip_s = 0.0;     //!< [s] request written to result received
+  //! Replies for other clients that reached this one (0 while the writer-side filter works;
+  //! they are ignored either way)
+  long foreign_messages = 0;
 };
 
 util::Json ResultJson(const titan::Result& result, const ClientTimings& timings);

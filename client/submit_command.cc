@@ -257,8 +257,9 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
     while (progress_reader->take_next_sample(&progress, &info) == ReturnCode_t::RETCODE_OK) {
       // The filter already passes only this client's messages; the check keeps that true with
       // a server or DDS implementation that does not filter.
-      if (!info.valid_data || progress.client_id() != client_id ||
-          progress.request_id() != request.request_id()) {
+      if (!info.valid_data) continue;
+      if (progress.client_id() != client_id) ++timings.foreign_messages;
+      if (progress.client_id() != client_id || progress.request_id() != request.request_id()) {
         continue;
       }
       // With several workers a QUEUED position update may overtake RUNNING: keep the latest.
@@ -275,6 +276,7 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
     }
     titan::Result sample;
     while (result_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && sample.client_id() != client_id) ++timings.foreign_messages;
       if (info.valid_data && sample.client_id() == client_id &&
           sample.request_id() == request.request_id()) {
         timings.round_trip_s = Since(sent);

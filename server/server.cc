@@ -7,6 +7,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "common/sim/flight3dof.h"
@@ -272,7 +273,13 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
     } catch (const std::logic_error&) {
       position = 0;
     }
-    if (position > 0) PublishProgress(id, client, "QUEUED", position, 0, 0.0, identity);
+    if (position > 0) {
+      PublishProgress(id, client, "QUEUED", position, 0, 0.0, identity);
+      log_.Info("request " + id + " from " + client + ": queued at position " +
+                std::to_string(position) + " (" + request.mission() + ", " +
+                request.options().model() + ", " + std::to_string(request.wind().size()) +
+                " wind rows)");
+    }
   }
   if (position == 0) {
     {
@@ -282,9 +289,6 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
     reject("server " + options_.server_id + " is shutting down");
     return;
   }
-  log_.Info("request " + id + " from " + client + ": queued at position " +
-            std::to_string(position) + " (" + request.mission() + ", " + request.options().model() +
-            ", " + std::to_string(request.wind().size()) + " wind rows)");
 }
 
 void Server::OnCancel(const titan::Cancel& cancel) {
@@ -375,6 +379,11 @@ void Server::Work() {
       result = AnswerResult(job->request_id, job->client_id, options_.server_id, "FAILED",
                             std::string("the flight threw: ") + e.what());
       result.model(job->model);
+    }
+    if (options_.min_job_s > 0.0) {
+      std::this_thread::sleep_until(started +
+                                    std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(options_.min_job_s)));
     }
     result.queue_s(queue_s);
     result.run_s(Seconds(started));

@@ -32,6 +32,9 @@ struct ServerOptions {
   int jobs = 1;                      //!< jobs run at the same time (worker threads)
   int threads = 1;                   //!< threads per job (parallel evaluations of an optimisation)
   double result_lifetime_s = 600.0;  //!< [s] a result instance is unregistered this long after
+  //! [s] each job takes at least this long (the worker waits after the flight): a testing aid
+  //! that keeps jobs queued long enough to exercise cancel and shutdown
+  double min_job_s = 0.0;
 };
 
 class Server {

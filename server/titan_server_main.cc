@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
          {"server-id", true, "name announced on the status topic (default: host-pid)", "NAME"},
          {"result-lifetime", true, "seconds a result stays available (default: 600)", "S"},
          {"log-level", true, "error, warn, info or debug (default: info)", "LEVEL"},
+         {"min-job-time", true,
+          "hold each job at least S seconds (testing aid for queueing and cancel; default: 0)",
+          "S"},
          {"run-for", true, "stop after this many seconds (default: run until signalled)", "S"},
          {"help", false, "show this help", ""},
          {"version", false, "print the version", ""}});
@@ -94,6 +97,10 @@ int main(int argc, char** argv) {
     options.result_lifetime_s = cl.GetDouble("result-lifetime", 600.0);
     if (!(options.result_lifetime_s > 0.0)) {
       throw std::invalid_argument("option --result-lifetime: must be > 0");
+    }
+    options.min_job_s = cl.GetDouble("min-job-time", 0.0);
+    if (!(options.min_job_s >= 0.0)) {
+      throw std::invalid_argument("option --min-job-time: must be >= 0");
     }
     run_for_s = cl.GetDouble("run-for", 0.0);
     if (!(run_for_s >= 0.0)) throw std::invalid_argument("option --run-for: must be >= 0");

@@ -33,6 +33,16 @@ if(TITAN_BUILD_SERVICE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/status_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(integration_status PROPERTIES LABELS integration TIMEOUT 120
     ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
+  foreach(name simulate reject queue)
+    add_test(NAME integration_${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${name}_test.sh ${PROJECT_BINARY_DIR})
+    set_tests_properties(integration_${name} PROPERTIES LABELS integration TIMEOUT 180
+      ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
+  endforeach()
+  add_test(NAME titan_server_rejects_bad_mission
+           COMMAND titan-server --missions ${PROJECT_SOURCE_DIR}/data/winds --domain 5)
+  set_tests_properties(titan_server_rejects_bad_mission PROPERTIES
+    PASS_REGULAR_EXPRESSION "cannot load the missions: .*holds no mission directory")
   add_test(NAME titan_server_rejects_bad_domain COMMAND titan-server --domain 999)
   set_tests_properties(titan_server_rejects_bad_domain PROPERTIES
     PASS_REGULAR_EXPRESSION "domain 999 is outside 0..232")

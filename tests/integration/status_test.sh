@@ -15,7 +15,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-"$bin/server/titan-server" --server-id "$id" --workers 3 --run-for 60 2>"$log" &
+"$bin/server/titan-server" --server-id "$id" --jobs 3 --run-for 60 2>"$log" &
 server_pid=$!
 out=$("$bin/client/titan-client" status --timeout 15)
 echo "$out"
