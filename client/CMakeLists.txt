@@ -9,7 +9,8 @@ target_compile_definitions(titan-top PRIVATE TITAN_DATA_DIR="${TITAN_DATA_DIR}"
 # titan-client: the thin DDS client.
 if(TITAN_BUILD_SERVICE)
   add_executable(titan-client titan_client_main.cc status_command.cc submit_command.cc
-                              cancel_command.cc server_directory.cc result_report.cc)
+                              cancel_command.cc latency_command.cc server_directory.cc
+                              result_report.cc request_builder.cc request_session.cc)
   target_include_directories(titan-client PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(titan-client PRIVATE titan::core titan::service titan_warnings Threads::Threads)
   target_compile_definitions(titan-client PRIVATE TITAN_VERSION="${PROJECT_VERSION}")

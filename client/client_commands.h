@@ -13,5 +13,7 @@ int RunStatus(const util::CommandLine& cl);
 int RunSubmit(const util::CommandLine& cl, bool optimize);
 //! cancel REQUEST_ID: asks every server to cancel the request; waits for its answer.
 int RunCancel(const util::CommandLine& cl);
+//! latency: times --count simulate round trips and prints the service's overhead.
+int RunLatency(const util::CommandLine& cl);
 
 }  // namespace titan::client

@@ -6,27 +6,18 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
-#include <random>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "client/client_commands.h"
-#include "client/reader_wakeup.h"
+#include "client/request_builder.h"
+#include "client/request_session.h"
 #include "client/result_report.h"
 #include "client/server_directory.h"
-#include "common/mission/wind_file.h"
 #include "common/util/json.h"
-#include "service/client_filter.h"
 #include "service/participant.h"
-#include "service/qos.h"
-#include "service/topics.h"
-#include "titanPubSubTypes.h"
 
 namespace titan::client {
 
@@ -41,60 +32,6 @@ void OnInterrupt(int /*signal*/) { g_interrupts = g_interrupts + 1; }
 
 double Since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-std::string NewClientId() {
-  char host[128] = {};
-  if (gethostname(host, sizeof(host) - 1) != 0 || host[0] == '\0') std::snprintf(host, 6, "titan");
-  std::random_device random;
-  char tail[16];
-  std::snprintf(tail, sizeof(tail), "%08x", static_cast<unsigned>(random()));
-  return std::string(host) + "-" + std::to_string(getpid()) + "-" + tail;
-}
-
-// The wind file's rows in SI (a calm profile when no file is given).
-std::vector<titan::WindRow> WindRows(const std::string& path) {
-  std::vector<titan::WindRow> rows;
-  auto add = [&rows](double altitude, double speed, double direction) {
-    titan::WindRow row;
-    row.altitude_m(altitude);
-    row.speed_mps(speed);
-    row.direction_deg(direction);
-    rows.push_back(row);
-  };
-  if (path.empty()) {
-    add(0.0, 0.0, 0.0);
-    add(100000.0, 0.0, 0.0);
-    return rows;
-  }
-  const auto profile = mission::ReadWindFile(path);
-  for (const auto& r : profile.rows()) add(r.altitude, r.speed, r.direction_deg);
-  return rows;
-}
-
-// "name=value,name=value" -> seeds.
-std::vector<titan::ControlSeed> ParseSeeds(const std::string& text) {
-  std::vector<titan::ControlSeed> seeds;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw std::invalid_argument("option --seeds: '" + item + "' is not NAME=VALUE");
-    }
-    titan::ControlSeed seed;
-    seed.name(item.substr(0, eq));
-    const std::string value = item.substr(eq + 1);
-    char* end = nullptr;
-    seed.value(std::strtod(value.c_str(), &end));
-    if (value.empty() || *end != '\0') {
-      throw std::invalid_argument("option --seeds: '" + value + "' of " + seed.name() +
-                                  " is not a number");
-    }
-    seeds.push_back(seed);
-  }
-  return seeds;
 }
 
 util::Json ProgressJson(const titan::Progress& p, double received_s) {
@@ -133,18 +70,6 @@ std::string ProgressLine(const titan::Progress& p) {
   return line;
 }
 
-template <typename Entity, typename Status>
-bool WaitMatched(Entity* entity, ReturnCode_t (Entity::*get)(Status&) const, double timeout_s,
-                 Clock::time_point start) {
-  for (;;) {
-    Status status;
-    (entity->*get)(status);
-    if (status.current_count > 0) return true;
-    if (Since(start) >= timeout_s) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-}
-
 }  // namespace
 
 int RunSubmit(const util::CommandLine& cl, bool optimize) {
@@ -172,7 +97,7 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
     throw std::invalid_argument("option --request-id: must not be empty");
   }
   request.mission(mission);
-  request.wind(WindRows(cl.GetString("wind", "")));
+  request.wind(WindRowsFromFile(cl.GetString("wind", "")));
   request.seeds(ParseSeeds(cl.GetString("seeds", "")));
   titan::RequestOptions options;
   options.model(cl.GetString("model", "3dof"));
@@ -204,33 +129,8 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   const std::string server_id = server->server_id();
   request.target_server_id(server_id);
 
-  service::RegisterClientIdFilter(participant.get());
-  auto* request_topic = participant.Topic(
-      service::kRequestTopic, dds::TypeSupport(new titan::TargetingRequestPubSubType()));
-  auto* progress_topic =
-      participant.Topic(service::kProgressTopic, dds::TypeSupport(new titan::ProgressPubSubType()));
-  auto* result_topic =
-      participant.Topic(service::kResultTopic, dds::TypeSupport(new titan::ResultPubSubType()));
-  auto* cancel_topic =
-      participant.Topic(service::kCancelTopic, dds::TypeSupport(new titan::CancelPubSubType()));
-  ReaderWakeup wakeup;
-  auto* progress_reader =
-      participant.Reader(service::ClientFilteredTopic(participant.get(), progress_topic, client_id),
-                         service::ProgressReaderQos(), &wakeup);
-  auto* result_reader =
-      participant.Reader(service::ClientFilteredTopic(participant.get(), result_topic, client_id),
-                         service::ResultReaderQos(), &wakeup);
-  auto* request_writer = participant.Writer(request_topic, service::RequestWriterQos());
-  auto* cancel_writer = participant.Writer(cancel_topic, service::CancelWriterQos());
-
-  const bool matched =
-      WaitMatched(request_writer, &dds::DataWriter::get_publication_matched_status, timeout_s,
-                  start) &&
-      WaitMatched(progress_reader, &dds::DataReader::get_subscription_matched_status, timeout_s,
-                  start) &&
-      WaitMatched(result_reader, &dds::DataReader::get_subscription_matched_status, timeout_s,
-                  start);
-  if (!matched) {
+  RequestSession session(participant, client_id);
+  if (!session.WaitMatched(timeout_s, start)) {
     std::cerr << "titan-client: server " << server_id << " did not connect within " << timeout_s
               << " s\n";
     return 3;
@@ -239,50 +139,26 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
   const bool tty = isatty(STDERR_FILENO) != 0;
-  const auto sent = Clock::now();
-  if (!request_writer->write(&request)) {
+  if (!session.Send(request)) {
     std::cerr << "titan-client: the request could not be written\n";
     return 1;
   }
   if (tty) std::fprintf(stderr, "%s sent to %s", request.request_id().c_str(), server_id.c_str());
+  const auto sent = Clock::now();
+  auto show = [tty](const titan::Progress& progress, double received) {
+    if (tty) {
+      std::fprintf(stderr, "\r\033[K%s", ProgressLine(progress).c_str());
+    } else {
+      std::fprintf(stderr, "%s\n", ProgressJson(progress, received).Dump(0).c_str());
+    }
+    std::fflush(stderr);
+  };
 
-  ClientTimings timings;
   bool cancel_sent = false;
-  bool running_seen = false;
   std::optional<titan::Result> result;
-  while (!result) {
-    wakeup.Wait(std::chrono::milliseconds(100));
-    titan::Progress progress;
-    dds::SampleInfo info;
-    while (progress_reader->take_next_sample(&progress, &info) == ReturnCode_t::RETCODE_OK) {
-      // The filter already passes only this client's messages; the check keeps that true with
-      // a server or DDS implementation that does not filter.
-      if (!info.valid_data) continue;
-      if (progress.client_id() != client_id) ++timings.foreign_messages;
-      if (progress.client_id() != client_id || progress.request_id() != request.request_id()) {
-        continue;
-      }
-      // With several workers a QUEUED position update may overtake RUNNING: keep the latest.
-      if (progress.state() == "QUEUED" && running_seen) continue;
-      running_seen = running_seen || progress.state() != "QUEUED";
-      const double received = Since(sent);
-      if (timings.progress_messages++ == 0) timings.first_progress_s = received;
-      if (tty) {
-        std::fprintf(stderr, "\r\033[K%s", ProgressLine(progress).c_str());
-      } else {
-        std::fprintf(stderr, "%s\n", ProgressJson(progress, received).Dump(0).c_str());
-      }
-      std::fflush(stderr);
-    }
-    titan::Result sample;
-    while (result_reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && sample.client_id() != client_id) ++timings.foreign_messages;
-      if (info.valid_data && sample.client_id() == client_id &&
-          sample.request_id() == request.request_id()) {
-        timings.round_trip_s = Since(sent);
-        result = sample;
-      }
-    }
+  for (;;) {
+    session.Wait(std::chrono::milliseconds(100));
+    result = session.Poll(show);
     if (result) break;
     directory.Update();
     if (!directory.IsLive(server_id)) {
@@ -291,14 +167,11 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
       return 3;
     }
     if (g_interrupts > 0 && !cancel_sent) {
-      titan::Cancel cancel;
-      cancel.request_id(request.request_id());
-      cancel.client_id(client_id);
-      cancel_writer->write(&cancel);
+      session.Cancel();
       cancel_sent = true;
       std::fprintf(stderr,
-                   "%scancel of %s sent (a running simulation finishes; interrupt "
-                   "again to stop waiting)\n",
+                   "%scancel of %s sent (a running simulation finishes; interrupt again to stop "
+                   "waiting)\n",
                    tty ? "\n" : "", request.request_id().c_str());
     }
     if (g_interrupts > 1) return 4;
@@ -310,7 +183,7 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   }
   if (tty) std::fprintf(stderr, "\n");
 
-  const util::Json j = ResultJson(*result, timings);
+  const util::Json j = ResultJson(*result, session.timings());
   if (!out_file.empty()) j.WriteFile(out_file);
   if (json) {
     std::cout << j.Dump() << "\n";

@@ -24,6 +24,9 @@ constexpr const char* kUsage =
     "  optimize     send an optimisation request (--seeds NAME=VALUE,...)\n"
     "  cancel ID    cancel a request: a queued one is removed and answered CANCELLED; a\n"
     "               running simulation finishes\n"
+    "  latency      time --count simulate round trips from one participant and print the\n"
+    "               service's overhead (round trip minus the server's computation) and the\n"
+    "               time to the first progress message\n"
     "\n"
     "Wind files (--wind): the project's CSV (data/winds/*.csv) or a University of Wyoming\n"
     "TEXT:LIST upper-air sounding, detected by content (docs/protocol.md). No --wind: calm.\n"
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
          {"server", true, "server id to send to (default: the least loaded)", "ID"},
          {"json", false, "print the result as one JSON object instead of the report", ""},
          {"wait", true, "give up after S seconds without a result (default: wait)", "S"},
+         {"count", true, "latency: requests to time (default: 20)", "N"},
          {"seeds", true, "optimize: control seeds NAME=VALUE,NAME=VALUE", "LIST"},
          {"max-iterations", true, "optimize: iteration limit (default: 50)", "N"},
          {"max-time", true, "optimize: time limit in seconds (default: none)", "S"},
@@ -82,6 +86,7 @@ int main(int argc, char** argv) {
     if (command == "simulate") return titan::client::RunSubmit(cl, false);
     if (command == "optimize") return titan::client::RunSubmit(cl, true);
     if (command == "cancel") return titan::client::RunCancel(cl);
+    if (command == "latency") return titan::client::RunLatency(cl);
     std::cerr << "titan-client: unknown command '" << command << "' (see --help)\n";
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -217,6 +217,7 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
         PublishProgress(id, request.client_id(), "FINISHED", 0, result->evaluations(), elapsed,
                         identity);
         PublishResult(*result, identity);
+        ForgetProgress(id);
       }
       return;
     }
@@ -238,6 +239,7 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
     log_.Info("request " + id + " from " + request.client_id() + ": REJECTED: " + message);
     PublishProgress(id, request.client_id(), "FINISHED", 0, 0, 0.0, identity);
     PublishResult(result, identity);
+    ForgetProgress(id);
   };
   if (id.empty()) {
     log_.Warn("request without request_id from client " + request.client_id() + ", ignored");
@@ -332,6 +334,13 @@ void Server::Finish(const std::string& request_id, titan::Result result) {
   PublishProgress(request_id, result.client_id(), "FINISHED", 0, result.evaluations(), elapsed,
                   related);
   PublishResult(result, related);
+  ForgetProgress(request_id);
+}
+
+void Server::ForgetProgress(const std::string& request_id) {
+  titan::Progress key;
+  key.request_id(request_id);
+  progress_writer_->unregister_instance(&key, dds::HANDLE_NIL);
 }
 
 void Server::PublishQueuePositions() {

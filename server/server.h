@@ -80,6 +80,8 @@ class Server {
   void PublishResult(const titan::Result& result,
                      const eprosima::fastrtps::rtps::SampleIdentity& related);
   void PublishQueuePositions();
+  //! Unregisters the request's progress instance once it is FINISHED (bounded histories).
+  void ForgetProgress(const std::string& request_id);
   void PublishStatus();
   double Seconds(std::chrono::steady_clock::time_point from) const;
 

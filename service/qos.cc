@@ -6,28 +6,48 @@ namespace dds = eprosima::fastdds::dds;
 
 namespace {
 
-dds::DataWriterQos WriterQos(dds::DurabilityQosPolicyKind durability, int depth) {
+// Topics keyed by request id have one instance per request: the Fast DDS default of at most 10
+// instances per endpoint would refuse the eleventh. Instances are bounded instead by being
+// unregistered when done (results after their lifetime, progress when finished, requests when
+// answered).
+// (Finite limits: Fast DDS 2.9 sizes a KEEP_LAST writer history as depth * max_instances, which
+// LENGTH_UNLIMITED turns negative, and every write then fails.)
+void OneInstancePerRequest(dds::ResourceLimitsQosPolicy& limits, int depth) {
+  limits.max_instances = kMaxRequestInstances;
+  limits.max_samples_per_instance = depth;
+  limits.max_samples = kMaxRequestInstances * depth;
+}
+
+dds::DataWriterQos WriterQos(dds::DurabilityQosPolicyKind durability, int depth,
+                             bool per_request = true) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = durability;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = depth;
+  if (per_request) OneInstancePerRequest(qos.resource_limits(), depth);
   return qos;
 }
 
-dds::DataReaderQos ReaderQos(dds::DurabilityQosPolicyKind durability, int depth) {
+dds::DataReaderQos ReaderQos(dds::DurabilityQosPolicyKind durability, int depth,
+                             bool per_request = true) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = durability;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = depth;
+  if (per_request) OneInstancePerRequest(qos.resource_limits(), depth);
   return qos;
 }
 
 }  // namespace
 
-dds::DataWriterQos StatusWriterQos() { return WriterQos(dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1); }
-dds::DataReaderQos StatusReaderQos() { return ReaderQos(dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1); }
+dds::DataWriterQos StatusWriterQos() {
+  return WriterQos(dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, false);
+}
+dds::DataReaderQos StatusReaderQos() {
+  return ReaderQos(dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, false);
+}
 
 dds::DataWriterQos RequestWriterQos() { return WriterQos(dds::VOLATILE_DURABILITY_QOS, 1); }
 dds::DataReaderQos RequestReaderQos() { return ReaderQos(dds::VOLATILE_DURABILITY_QOS, 1); }

@@ -12,6 +12,11 @@ namespace titan::service {
 eprosima::fastdds::dds::DataWriterQos StatusWriterQos();
 eprosima::fastdds::dds::DataReaderQos StatusReaderQos();
 
+//! Instances (request ids) one endpoint of the request, cancel, progress and result topics holds
+//! at most (the Fast DDS default is 10). Finished instances are unregistered, so this bounds
+//! the requests in flight plus the results within their lifetime.
+inline constexpr int kMaxRequestInstances = 10000;
+
 //! Requests: RELIABLE, VOLATILE, KEEP_LAST 1 per request id (each request is written once; the
 //! client waits for a matched server before writing).
 eprosima::fastdds::dds::DataWriterQos RequestWriterQos();

@@ -2,12 +2,13 @@
 # A simulate round trip over loopback DDS: the result is SIMULATED with the same margin as
 # titan-top simulate flying the same wind locally (same code: equal within 1 lb), progress
 # arrives before the result, the time history comes when asked for, the bundled sounding is
-# accepted, and the server stops with exit 0 on SIGTERM. Usage: simulate_test.sh BIN_DIR
+# accepted, results are unregistered after their lifetime, the latency command runs, and the
+# server stops with exit 0 on SIGTERM. Usage: simulate_test.sh BIN_DIR
 source "$(dirname "$0")/service_lib.sh"
 service_setup "$1" 11
 data="$(cd "$(dirname "$0")/../../data" && pwd)"
 id="simulate-test-$$"
-start_server "$id"
+start_server "$id" --result-lifetime 3 --log-level debug
 
 set +e
 "$bin/client/titan-client" simulate --server "$id" --wind "$data/winds/severe.csv" \
@@ -57,6 +58,13 @@ PY
 grep -q ": SIMULATED" "$work/report" || fail "no SIMULATED in the report"
 grep -q "Stage II propellant margin" "$work/report" || fail "no margin in the report"
 grep -q "upper_stage_separation" "$work/report" || fail "no events table in the report"
+
+# Results do not pile up: each instance is unregistered after --result-lifetime.
+wait_for_log "result lifetime over, instance unregistered"
+
+# The service's overhead, printed (figures, not a timing test): 5 round trips.
+"$bin/client/titan-client" latency --server "$id" --count 5 --wind "$data/winds/severe.csv" \
+  | tail -n 8 || fail "latency"
 
 stop_server
 echo "simulate test passed"
