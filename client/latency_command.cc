@@ -85,6 +85,7 @@ int RunLatency(const util::CommandLine& cl) {
 
   const long warm_up = 3;
   std::vector<double> round_trip, compute, overhead, first_progress;
+  long no_progress = 0;  // results that arrived before any progress message
   std::printf("%-8s %12s %12s %12s %12s\n", "request", "round_ms", "compute_ms", "overhead_ms",
               "progress_ms");
   for (long k = 0; k < warm_up + count; ++k) {
@@ -112,9 +113,14 @@ int RunLatency(const util::CommandLine& cl) {
     round_trip.push_back(1e3 * t.round_trip_s);
     compute.push_back(1e3 * result->run_s());
     overhead.push_back(1e3 * (t.round_trip_s - result->run_s()));
-    first_progress.push_back(1e3 * t.first_progress_s);
+    if (t.first_progress_s >= 0.0) {
+      first_progress.push_back(1e3 * t.first_progress_s);
+    } else {
+      ++no_progress;
+    }
     std::printf("%-8ld %12.3f %12.3f %12.3f %12.3f\n", k - warm_up + 1, round_trip.back(),
-                compute.back(), overhead.back(), first_progress.back());
+                compute.back(), overhead.back(),
+                t.first_progress_s >= 0.0 ? 1e3 * t.first_progress_s : -1.0);
   }
   std::printf("\n%-22s %9s %9s %9s %9s %9s\n", "[ms]", "median", "mean", "p90", "min", "max");
   auto row = [](const char* name, const std::vector<double>& v) {
@@ -125,7 +131,9 @@ int RunLatency(const util::CommandLine& cl) {
   row("round trip", round_trip);
   row("server computation", compute);
   row("service overhead", overhead);
-  row("first progress", first_progress);
+  if (!first_progress.empty()) row("first progress", first_progress);
+  if (no_progress > 0)
+    std::printf("%ld result(s) arrived before any progress message\n", no_progress);
   std::printf("\n%ld requests (after %ld warm-up) to %s, %zu wind rows\n", count, warm_up,
               server->server_id().c_str(), request.wind().size());
   return 0;

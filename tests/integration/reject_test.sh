@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Bad requests are REJECTED at once, with a message naming what is wrong, while a good job
 # runs: unknown mission, an oversized wind, the 6dof model, an optimisation request. The
-# client exits 2 for each and the good job still ends SIMULATED. Usage: reject_test.sh BIN_DIR
+# client exits 2 for each and the good job still ends SIMULATED. A mission that does not load
+# stops the server's start-up with exit 2. Usage: reject_test.sh BIN_DIR
 source "$(dirname "$0")/service_lib.sh"
 service_setup "$1" 23
 data="$(cd "$(dirname "$0")/../../data" && pwd)"
@@ -57,4 +58,16 @@ set -e
 grep -q "bad.csv" "$work/err" || fail "bad wind file: message does not name the file"
 
 stop_server
+
+# A mission that does not load stops start-up: exit 2, the file and field named.
+mkdir -p "$work/missions/broken"
+printf '{"name": "broken"}\n' >"$work/missions/broken/mission.json"
+set +e
+"$bin/server/titan-server" --missions "$work/missions" --server-id broken 2>"$work/broken.log"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { cat "$work/broken.log"; fail "a broken mission: exit $rc, expected 2"; }
+grep -q "cannot load the missions: .*mission.json" "$work/broken.log" \
+  || { cat "$work/broken.log"; fail "a broken mission: the message does not name the file"; }
+echo "broken mission: $(cat "$work/broken.log")"
 echo "reject test passed"
