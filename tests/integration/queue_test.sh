@@ -7,7 +7,7 @@
 source "$(dirname "$0")/service_lib.sh"
 service_setup "$1" 37
 id="queue-test-$$"
-start_server "$id" --jobs 1 --min-job-time 3
+start_server "$id" --jobs 1 --min-job-time 8
 
 client() { "$bin/client/titan-client" simulate --server "$id" --json "$@"; }
 
@@ -18,7 +18,7 @@ wait_for_log "qa-1: running simulate"
 client --client-id qb --request-id qb-1 >"$work/b.json" 2>"$work/b.err" &
 b_pid=$!
 wait_for_log "qb-1 from qb: queued at position 1"
-"$bin/client/titan-client" cancel qb-1 >"$work/cancel.out" || fail "cancel exited $?"
+"$bin/client/titan-client" cancel qb-1 --timeout 15 >"$work/cancel.out" || fail "cancel exited $?"
 grep -q "qb-1: CANCELLED" "$work/cancel.out" || fail "cancel did not report CANCELLED"
 rc=0; wait "$b_pid" || rc=$?
 [ "$rc" -eq 4 ] || fail "the cancelled client exited $rc, expected 4"

@@ -7,7 +7,7 @@ source "$(dirname "$0")/service_lib.sh"
 service_setup "$1" 23
 data="$(cd "$(dirname "$0")/../../data" && pwd)"
 id="reject-test-$$"
-start_server "$id" --jobs 1 --min-job-time 20
+start_server "$id" --jobs 1 --min-job-time 30
 
 "$bin/client/titan-client" simulate --server "$id" --wind "$data/winds/severe.csv" --json \
   >"$work/good.json" 2>/dev/null &
