@@ -4,7 +4,9 @@
 set -euo pipefail
 bin="$1"
 : "${FASTRTPS_DEFAULT_PROFILES_FILE:?the loopback profile must be loaded (deploy/dds/loopback.xml)}"
-export TITAN_DDS_DOMAIN=$(( ($$ + ${TITAN_DDS_DOMAIN:-0}) % 200 + 10 ))
+# The run's domain (deploy/test.sh sets it) or ctest's pid, plus an offset of its own: the
+# service tests (service_lib.sh) use other offsets, so parallel tests never share a domain.
+export TITAN_DDS_DOMAIN=$(( (${TITAN_DDS_DOMAIN:-$PPID} + 3) % 200 + 10 ))
 id="status-test-$$"
 log=$(mktemp)
 cleanup() {
