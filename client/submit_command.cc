@@ -145,9 +145,11 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   }
   if (tty) std::fprintf(stderr, "%s sent to %s", request.request_id().c_str(), server_id.c_str());
   const auto sent = Clock::now();
-  auto show = [tty](const titan::Progress& progress, double received) {
+  std::string last_line;  // the terminal line, redrawn with the time waited
+  auto show = [tty, &last_line](const titan::Progress& progress, double received) {
     if (tty) {
-      std::fprintf(stderr, "\r\033[K%s", ProgressLine(progress).c_str());
+      last_line = ProgressLine(progress);
+      std::fprintf(stderr, "\r\033[K%s", last_line.c_str());
     } else {
       std::fprintf(stderr, "%s\n", ProgressJson(progress, received).Dump(0).c_str());
     }
@@ -160,6 +162,10 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
     session.Wait(std::chrono::milliseconds(100));
     result = session.Poll(show);
     if (result) break;
+    if (tty && !last_line.empty()) {
+      std::fprintf(stderr, "\r\033[K%s (waited %.1f s)", last_line.c_str(), Since(sent));
+      std::fflush(stderr);
+    }
     directory.Update();
     if (!directory.IsLive(server_id)) {
       if (tty) std::fprintf(stderr, "\n");
