@@ -153,7 +153,10 @@ void Server::Tick() {
   for (const auto& id : expired) {
     titan::Result key;
     key.request_id(id);
-    result_writer_->unregister_instance(&key, dds::HANDLE_NIL);
+    {
+      const std::lock_guard write(write_mutex_);
+      result_writer_->unregister_instance(&key, dds::HANDLE_NIL);
+    }
     log_.Debug("request " + id + ": result lifetime over, instance unregistered");
   }
 }
@@ -171,6 +174,7 @@ void Server::PublishProgress(const std::string& request_id, const std::string& c
   p.elapsed_s(elapsed_s);
   eprosima::fastrtps::rtps::WriteParams wp;
   wp.related_sample_identity(related);
+  const std::lock_guard write(write_mutex_);
   if (!progress_writer_->write(&p, wp)) {
     log_.Warn("request " + request_id + ": progress " + state + " could not be written");
   }
@@ -179,6 +183,7 @@ void Server::PublishProgress(const std::string& request_id, const std::string& c
 void Server::PublishResult(const titan::Result& result, const SampleIdentity& related) {
   eprosima::fastrtps::rtps::WriteParams wp;
   wp.related_sample_identity(related);
+  const std::lock_guard write(write_mutex_);
   if (!result_writer_->write(const_cast<titan::Result*>(&result), wp)) {
     log_.Error("request " + result.request_id() + ": result could not be written");
   }
@@ -340,6 +345,7 @@ void Server::Finish(const std::string& request_id, titan::Result result) {
 void Server::ForgetProgress(const std::string& request_id) {
   titan::Progress key;
   key.request_id(request_id);
+  const std::lock_guard write(write_mutex_);
   progress_writer_->unregister_instance(&key, dds::HANDLE_NIL);
 }
 

@@ -94,6 +94,10 @@ class Server {
 
   std::mutex mutex_;         // records_ and running_
   std::mutex intake_mutex_;  // a job's QUEUED progress goes out before its RUNNING
+  // Serialises writes and unregistrations on the progress and result writers: the key
+  // computation of fastddsgen 2.3 types (getKey) uses a buffer inside the shared type object,
+  // so two threads writing keyed samples at once race on it (found with ThreadSanitizer).
+  std::mutex write_mutex_;
   std::map<std::string, Record> records_;
   int running_ = 0;
   std::atomic<bool> stopping_{false};
