@@ -1,8 +1,15 @@
 include(GoogleTest)
 # Unit tests mirror common/: tests/unit/<layer>/<name>_test.cc, one binary for all of them.
+# tests/unit/server/ tests the server's logic without DDS traffic and needs titan_server_lib.
 file(GLOB_RECURSE TITAN_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
+if(NOT TITAN_BUILD_SERVICE)
+  list(FILTER TITAN_UNIT_TESTS EXCLUDE REGEX "/unit/server/")
+endif()
 add_executable(titan_unit_tests ${TITAN_UNIT_TESTS})
 target_link_libraries(titan_unit_tests PRIVATE titan::core GTest::gtest GTest::gmock GTest::gtest_main titan_warnings)
+if(TITAN_BUILD_SERVICE)
+  target_link_libraries(titan_unit_tests PRIVATE titan_server_lib)
+endif()
 target_compile_definitions(titan_unit_tests PRIVATE TITAN_DATA_DIR="${TITAN_DATA_DIR}")
 gtest_discover_tests(titan_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -26,6 +33,16 @@ if(TITAN_BUILD_SERVICE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/status_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(integration_status PROPERTIES LABELS integration TIMEOUT 120
     ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
+  foreach(name simulate reject queue)
+    add_test(NAME integration_${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${name}_test.sh ${PROJECT_BINARY_DIR})
+    set_tests_properties(integration_${name} PROPERTIES LABELS integration TIMEOUT 180
+      ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
+  endforeach()
+  add_test(NAME titan_server_rejects_bad_mission
+           COMMAND titan-server --missions ${PROJECT_SOURCE_DIR}/data/winds --domain 5)
+  set_tests_properties(titan_server_rejects_bad_mission PROPERTIES
+    PASS_REGULAR_EXPRESSION "cannot load the missions: .*holds no mission directory")
   add_test(NAME titan_server_rejects_bad_domain COMMAND titan-server --domain 999)
   set_tests_properties(titan_server_rejects_bad_domain PROPERTIES
     PASS_REGULAR_EXPRESSION "domain 999 is outside 0..232")
