@@ -59,7 +59,7 @@ int RunLatency(const util::CommandLine& cl) {
   request.mission(mission);
   request.wind(WindRowsFromFile(cl.GetString("wind", "")));
   titan::RequestOptions options;
-  options.model(cl.GetString("model", "3dof"));
+  options.model(cl.GetString("model", "6dof"));
   options.simulate_only(true);
   options.history_interval_s(cl.GetDouble("history-interval", 0.0));
   request.options(options);

@@ -100,7 +100,7 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   request.wind(WindRowsFromFile(cl.GetString("wind", "")));
   request.seeds(ParseSeeds(cl.GetString("seeds", "")));
   titan::RequestOptions options;
-  options.model(cl.GetString("model", "3dof"));
+  options.model(cl.GetString("model", "6dof"));
   options.gradient_method(optimize ? cl.GetString("gradient", "nave") : "");
   options.simulate_only(!optimize);
   options.max_iterations(static_cast<int32_t>(cl.GetInt("max-iterations", optimize ? 50 : 0)));

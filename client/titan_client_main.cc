@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
           "S"},
          {"mission", true, "mission name on the server (default: titan4)", "NAME"},
          {"wind", true, "wind file, CSV or TEXT:LIST sounding (default: calm)", "FILE"},
-         {"model", true, "3dof or 6dof (default: 3dof)", "MODEL"},
+         {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
          {"history-interval", true, "time history every S seconds of flight (default: none)", "S"},
          {"out", true, "write the full result JSON to this file", "FILE"},
          {"server", true, "server id to send to (default: the least loaded)", "ID"},

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/sim/autopilot_schedule_design.h"
+
 namespace titan::server {
 
 MissionCatalog MissionCatalog::Load(const std::string& directory) {
@@ -28,7 +30,15 @@ MissionCatalog MissionCatalog::Load(const std::string& directory) {
 }
 
 void MissionCatalog::Add(const std::string& name, std::shared_ptr<const mission::Mission> mission) {
+  autopilots_[name] =
+      std::make_shared<const gnc::AutopilotSchedule>(sim::DesignAutopilot(*mission));
   missions_[name] = std::move(mission);
+}
+
+std::shared_ptr<const gnc::AutopilotSchedule> MissionCatalog::Autopilot(
+    const std::string& name) const {
+  const auto it = autopilots_.find(name);
+  return it == autopilots_.end() ? nullptr : it->second;
 }
 
 std::shared_ptr<const mission::Mission> MissionCatalog::Find(const std::string& name) const {

@@ -93,11 +93,11 @@ Job ValidateRequest(const titan::TargetingRequest& request, const MissionCatalog
   }
 
   const auto& o = request.options();
-  if (o.model() == "6dof") Reject("options.model: model 6dof is not available on this server yet");
-  if (o.model() != "3dof") {
+  if (o.model() != "3dof" && o.model() != "6dof") {
     Reject("options.model: unknown model '" + o.model() + "' (expected 3dof or 6dof)");
   }
   job.model = o.model();
+  job.autopilot = missions.Autopilot(request.mission());
   if (!o.simulate_only()) {
     Reject("options.simulate_only is false: optimisation is not available on this server yet");
   }

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "common/sim/flight3dof.h"
+#include "common/sim/flight6dof.h"
 #include "server/request_validation.h"
 #include "server/result_builder.h"
 #include "service/client_filter.h"
@@ -387,8 +388,11 @@ void Server::Work() {
               job->mission_name);
     titan::Result result;
     try {
+      const bool history = job->history_interval_s > 0.0;
       const auto flight =
-          sim::Fly3Dof(*job->mission, job->wind.get(), {}, job->history_interval_s > 0.0);
+          job->model == "6dof"
+              ? sim::Fly6Dof(*job->mission, job->wind.get(), {}, history, job->autopilot.get())
+              : sim::Fly3Dof(*job->mission, job->wind.get(), {}, history);
       result = SimulationResult(*job, options_.server_id, flight);
     } catch (const std::exception& e) {
       result = AnswerResult(job->request_id, job->client_id, options_.server_id, "FAILED",

@@ -33,7 +33,7 @@ constexpr const char* kUsage =
     "targeting requests (mission, wind profile, control seeds, options) on\n"
     "titan/targeting/request, runs them on worker threads (--jobs at a time, first in first\n"
     "out) and sends each requesting client its progress and one result. Today it simulates\n"
-    "(3dof); optimisation and 6dof requests are rejected with a message.\n"
+    "(6dof or 3dof); optimisation requests are rejected with a message.\n"
     "DDS settings come from FASTRTPS_DEFAULT_PROFILES_FILE (deploy/dds/loopback.xml keeps all\n"
     "traffic on this machine). On SIGINT or SIGTERM it stops taking requests, answers the\n"
     "queued ones CANCELLED, lets the running ones finish and exits 0.\n"

@@ -17,16 +17,16 @@ namespace titan::util {
 
 //! The physical kind of a quantity; each has one SI unit that a plain number is taken to be in.
 enum class UnitKind {
-  kLength,       //!< m; also km, ft, nmi
-  kMass,         //!< kg; also lb (pound-mass)
-  kForce,        //!< N; also kN, lbf
-  kSpeed,        //!< m/s; also ft/s, kt, km/h
-  kAngle,        //!< rad; also deg
-  kAngularRate,  //!< rad/s; also deg/s
-  kTime,         //!< s
-  kPressure,     //!< Pa; also psf, psi
-  kArea,         //!< m^2; also ft^2
-  kDensity,      //!< kg/m^3; also slug/ft^3
+  kLength,               //!< m; also km, ft, nmi
+  kMass,                 //!< kg; also lb (pound-mass)
+  kForce,                //!< N; also kN, lbf
+  kSpeed,                //!< m/s; also ft/s, kt, km/h
+  kAngle,                //!< rad; also deg
+  kAngularRate,          //!< rad/s; also deg/s
+  kTime,                 //!< s
+  kPressure,             //!< Pa; also psf, psi
+  kArea,                 //!< m^2; also ft^2
+  kDensity,              //!< kg/m^3; also slug/ft^3
   kAngularAcceleration,  //!< rad/s^2; also deg/s^2
   kPressureAngle,        //!< Pa rad (q alpha); also psf deg
 };

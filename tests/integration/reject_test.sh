@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bad requests are REJECTED at once, with a message naming what is wrong, while a good job
-# runs: unknown mission, an oversized wind, the 6dof model, an optimisation request. The
+# runs: unknown mission, an oversized wind, an unknown model, an optimisation request. The
 # client exits 2 for each and the good job still ends SIMULATED. A mission that does not load
 # stops the server's start-up with exit 2. Usage: reject_test.sh BIN_DIR
 source "$(dirname "$0")/service_lib.sh"
@@ -34,7 +34,8 @@ expect_rejected() {
 expect_rejected "unknown mission" "mission: unknown mission 'atlas5'" simulate --mission atlas5
 expect_rejected "oversized wind" "wind: 2500 rows, more than the 2000 accepted" \
   simulate --wind "$work/big.csv"
-expect_rejected "6dof" "model 6dof is not available on this server yet" simulate --model 6dof
+expect_rejected "unknown model" "options.model: unknown model '4dof' (expected 3dof or 6dof)" \
+  simulate --model 4dof
 expect_rejected "optimize" "optimisation is not available on this server yet" optimize
 expect_rejected "control seed" "seeds\[0\].name: unknown control 'pitch'" \
   simulate --seeds pitch=1.5

@@ -104,11 +104,17 @@ TEST(RequestValidation, RejectsAnUnknownMissionListingTheKnownOnes) {
   EXPECT_THAT(e, HasSubstr("titan4"));
 }
 
-TEST(RequestValidation, RejectsModelsAndOptimisationNotAvailableYet) {
+TEST(RequestValidation, AcceptsBothModelsAndGivesSixDofItsAutopilot) {
   auto r = GoodRequest();
   r.options().model("6dof");
-  EXPECT_THAT(ErrorOf(r), HasSubstr("model 6dof is not available on this server yet"));
-  r = GoodRequest();
+  const Job job = ValidateRequest(r, Missions(), kServer);
+  EXPECT_EQ(job.model, "6dof");
+  ASSERT_NE(job.autopilot, nullptr);
+  EXPECT_FALSE(job.autopilot->empty());
+}
+
+TEST(RequestValidation, RejectsUnknownModelsAndOptimisationNotAvailableYet) {
+  auto r = GoodRequest();
   r.options().model("2dof");
   EXPECT_THAT(ErrorOf(r), HasSubstr("options.model: unknown model '2dof'"));
   r = GoodRequest();
