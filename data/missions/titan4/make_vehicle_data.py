@@ -629,7 +629,59 @@ def mission_json(d):
                                    "stage2_reserve"],
             "expected": q(EXPECTED_MARGIN_KG, "kg"),
         },
+        "targeting": targeting(),
     }
+
+
+# The targeting problem (the paper's Table 1): controls with their unit, scale and bounds;
+# constraints with bounds and tolerances. Load limits: ASSUMPTIONS set so that they are active
+# in the severe wind (bundled controls, 6-DOF: max q 704 psf calm 739, q-alpha 3349 psf deg,
+# q-beta 1514 psf deg), as the optimiser must show it meets them.
+MAX_Q_PSF = 730.0
+MAX_Q_ALPHA_PSF_DEG = 3000.0
+MAX_Q_BETA_PSF_DEG = 1300.0
+MAX_ALPHA_AT_SRM_SEPARATION_DEG = 2.0
+
+
+def targeting():
+    controls = [{"name": "roll_rate", "quantity": "roll_rate", "unit": "deg/s", "scale": 0.1,
+                 "lower": 3.0, "upper": 6.0}]
+    for k, (a, b, w, wdot) in enumerate(PITCH_SEGMENTS, start=1):
+        controls.append({"name": "pitch_rate_%d" % k, "quantity": "pitch_rate", "segment": k,
+                         "unit": "deg/s", "scale": 0.05, "lower": -1.5, "upper": 0.0})
+    for k in range(2, len(PITCH_SEGMENTS) + 1):
+        controls.append({"name": "pitch_acceleration_%d" % k, "quantity": "pitch_acceleration",
+                         "segment": k, "unit": "deg/s^2", "scale": 0.002, "lower": -0.05,
+                         "upper": 0.05})
+    for k in range(1, len(PITCH_SEGMENTS) + 1):
+        controls.append({"name": "yaw_rate_%d" % k, "quantity": "yaw_rate", "segment": k,
+                         "unit": "deg/s", "scale": 0.02, "lower": -0.5, "upper": 0.5})
+    controls.append({"name": "stage1_aim_radius", "quantity": "stage1_aim_radius", "unit": "km",
+                     "scale": 5.0, "lower": 6500.0, "upper": 6620.0})
+    controls.append({"name": "stage1_aim_radius_rate", "quantity": "stage1_aim_radius_rate",
+                     "unit": "m/s", "scale": 20.0, "lower": -100.0, "upper": 400.0})
+    constraints = [
+        {"name": "max_q", "quantity": "max_dynamic_pressure", "unit": "psf", "upper": MAX_Q_PSF,
+         "tolerance": 0.5},
+        {"name": "q_alpha", "quantity": "q_alpha", "unit": "psf deg", "upper": MAX_Q_ALPHA_PSF_DEG,
+         "tolerance": 5.0},
+        {"name": "q_beta", "quantity": "q_beta", "unit": "psf deg", "upper": MAX_Q_BETA_PSF_DEG,
+         "tolerance": 5.0},
+        {"name": "alpha_at_srm_separation", "quantity": "alpha_at_srm_separation", "unit": "deg",
+         "lower": -MAX_ALPHA_AT_SRM_SEPARATION_DEG, "upper": MAX_ALPHA_AT_SRM_SEPARATION_DEG,
+         "tolerance": 0.01},
+        {"name": "poi_semi_major_axis", "quantity": "semi_major_axis", "unit": "km",
+         "equals": "park_orbit", "tolerance": 0.1},
+        {"name": "poi_e_cos_arg_perigee", "quantity": "e_cos_arg_perigee", "equals": "park_orbit",
+         "tolerance": 1e-4},
+        {"name": "poi_e_sin_arg_perigee", "quantity": "e_sin_arg_perigee", "equals": "park_orbit",
+         "tolerance": 1e-4},
+        {"name": "poi_inclination", "quantity": "inclination", "unit": "deg",
+         "equals": "park_orbit", "tolerance": 0.01},
+        {"name": "poi_node", "quantity": "node", "unit": "deg", "equals": "park_orbit",
+         "tolerance": 0.05},
+    ]
+    return {"ks_rho": 100.0, "controls": controls, "constraints": constraints}
 
 
 def dump_json(value, indent=0, width=100, prefix=0):

@@ -1,0 +1,145 @@
+#include "common/targeting/trajectory_problem.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <string>
+
+#include "common/mission/mission.h"
+#include "common/mission/wind_file.h"
+#include "common/sim/flight6dof.h"
+#include "tests/unit/mission/temp_mission.h"
+
+namespace titan::targeting {
+namespace {
+
+using mission::testing_support::TempMissionDir;
+using testing::HasSubstr;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+const mission::Mission& Titan4() {
+  static const mission::Mission m =
+      mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
+  return m;
+}
+
+const gnc::AutopilotSchedule& Autopilot() {
+  static const gnc::AutopilotSchedule a = sim::DesignAutopilot(Titan4());
+  return a;
+}
+
+TEST(TargetingSpec, BundledMissionDefinesTheTable1Problem) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  ASSERT_EQ(spec.controls.size(), 14u);
+  ASSERT_EQ(spec.constraints.size(), 9u);
+  EXPECT_EQ(spec.controls[0].name, "roll_rate");
+  EXPECT_EQ(spec.controls[0].quantity, ControlQuantity::kRollRate);
+  EXPECT_NEAR(spec.controls[0].scale, 0.1 * kDeg, 1e-15);
+  EXPECT_EQ(spec.controls[1].segment, 1);
+  // The POI equalities are the park orbit's own values.
+  const auto& a = spec.constraints[4];
+  EXPECT_EQ(a.quantity, ConstraintQuantity::kSemiMajorAxis);
+  EXPECT_EQ(a.lower, a.upper);
+  EXPECT_NEAR(a.tolerance, 100.0, 1e-9);
+  // The mission's controls are the seed and lie in their bounds.
+  const auto x = MissionControlValues(Titan4(), spec);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    EXPECT_GE(x[k], spec.controls[k].lower) << spec.controls[k].name;
+    EXPECT_LE(x[k], spec.controls[k].upper) << spec.controls[k].name;
+  }
+  EXPECT_DOUBLE_EQ(x[0], Titan4().stage0_steering().roll_rate);
+}
+
+// Every rule of the loader gives one error naming the field and the reason.
+std::string SpecError(const std::function<void(util::Json&)>& edit) {
+  TempMissionDir t;
+  util::Json j = t.Read("mission.json");
+  edit(j["targeting"]);
+  t.Write("mission.json", j);
+  const auto m = mission::LoadMission(t.dir());
+  try {
+    (void)LoadTargetingSpec(m);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(TargetingSpec, RejectsBadDefinitionsNamingThem) {
+  EXPECT_THAT(SpecError([](util::Json& t) { t["controls"].at(1)["quantity"] = "pitch"; }),
+              HasSubstr("targeting.controls[1].quantity: unknown control quantity 'pitch'"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["controls"].at(1)["segment"] = 7; }),
+              HasSubstr("segment: the mission has stage 0 segments 1 to 4, got 7"));
+  EXPECT_THAT(SpecError([](util::Json& t) {
+                t["controls"].at(0)["lower"] = 6.0;
+                t["controls"].at(0)["upper"] = 3.0;
+              }),
+              HasSubstr("bounds reversed"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["controls"].at(0)["upper"] = 4.0; }),
+              HasSubstr("control 'roll_rate': the mission's value"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["controls"].at(2)["name"] = "roll_rate"; }),
+              HasSubstr("duplicate name 'roll_rate'"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["controls"].at(0)["scale"] = 0.0; }),
+              HasSubstr("scale: must be > 0"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["controls"].at(0)["unit"] = "m"; }),
+              HasSubstr("unit 'm' is a length, expected an angular rate"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["constraints"].at(0)["quantity"] = "heat"; }),
+              HasSubstr("unknown constraint quantity 'heat'"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["constraints"].at(0)["equals"] = "park_orbit"; }),
+              HasSubstr("give either equals or lower/upper"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["constraints"].at(3)["tolerance"] = -1.0; }),
+              HasSubstr("tolerance: must be > 0"));
+  EXPECT_THAT(SpecError([](util::Json& t) { t["bogus"] = 1; }), HasSubstr("bogus"));
+}
+
+TEST(TrajectoryProblem, EvaluatesTheMissionsControlsAsTheFlight) {
+  const auto wind = mission::ReadWindProfile(std::string(TITAN_DATA_DIR) + "/winds/severe.csv");
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, &wind, FlightModel::k6Dof, {}, &Autopilot());
+  const Eigen::VectorXd x = problem.Seed();
+  const Evaluation e = problem.Evaluate(x);
+  ASSERT_TRUE(e.ok) << e.message;
+  // The same flight as Fly6Dof with the mission's own controls.
+  const auto flight = sim::Fly6Dof(Titan4(), &wind, {}, true, &Autopilot());
+  EXPECT_DOUBLE_EQ(e.objective, flight.margin);
+  ASSERT_EQ(e.constraints.size(), 9);
+  EXPECT_DOUBLE_EQ(e.constraints[0], flight.max_dynamic_pressure);
+  // The KS aggregate bounds the maximum from above, by at most ln(N) / rho in s = (q alpha /
+  // limit)^2 (N the samples in load relief, about 125).
+  const double limit = spec.constraints[1].upper;
+  const double s_max = std::pow(flight.max_q_alpha / limit, 2.0);
+  EXPECT_GE(e.constraints[1], flight.max_q_alpha);
+  EXPECT_LE(e.constraints[1], limit * std::sqrt(s_max + std::log(200.0) / spec.ks_rho));
+  // The severe wind pushes q-alpha above its limit (the limits are active in the wind).
+  EXPECT_GT(e.constraints[1], limit);
+  // The POI is on the park orbit within the tolerances.
+  for (int k = 4; k < 9; ++k) {
+    const auto& c = spec.constraints[static_cast<std::size_t>(k)];
+    EXPECT_NEAR(e.constraints[k], c.lower, c.tolerance) << c.name;
+  }
+}
+
+TEST(TrajectoryProblem, ControlsReachTheFlight) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k6Dof, {}, &Autopilot());
+  Eigen::VectorXd x = problem.Seed();
+  const Evaluation a = problem.Evaluate(x);
+  x[2] += 0.01 * kDeg;  // pitch rate of segment 2
+  const Evaluation b = problem.Evaluate(x);
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_NE(a.objective, b.objective);
+  EXPECT_NE(a.constraints[0], b.constraints[0]);
+  x = problem.Seed();
+  x[12] += 5000.0;  // stage I aim radius
+  const Evaluation c = problem.Evaluate(x);
+  ASSERT_TRUE(c.ok) << c.message;
+  EXPECT_NE(c.objective, a.objective);
+  EXPECT_EQ(c.constraints[0], a.constraints[0]);  // stage 0 untouched
+}
+
+}  // namespace
+}  // namespace titan::targeting
