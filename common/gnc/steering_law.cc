@@ -17,12 +17,11 @@ namespace {
 using util::Fail;
 using util::Str;
 
-constexpr double kPi = 3.14159265358979323846264338327950288;
-
 // Gauss-Legendre points used for the exact thrust integrals of the normalised law. The
 // integrand a(s) u(s) is analytic on [0, T] with its nearest singularity at s = tau > T (the
 // mass going to zero), so the error falls geometrically with the number of points.
 constexpr int kQuadraturePoints = 20;
+static_assert(std::tuple_size_v<decltype(ThrustQuadratureRule::x)> == kQuadraturePoints);
 
 // lambda . (downrange direction) below which the free downrange component of the position to
 // be gained is not defined (the mean thrust would point across or against the direction of
@@ -35,49 +34,24 @@ std::string Str(const Eigen::Vector3d& v) {
 
 bool PositiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
 
-// Nodes and weights of the kQuadraturePoints-point Gauss-Legendre rule on [-1, 1], by Newton's
-// method on the Legendre polynomial from the Chebyshev-like start cos(pi (i + 3/4) / (n + 1/2)).
-struct GaussLegendreRule {
-  std::array<double, kQuadraturePoints> x{};
-  std::array<double, kQuadraturePoints> w{};
-};
+using GaussLegendreRule = ThrustQuadratureRule;
 
-GaussLegendreRule MakeGaussLegendreRule() {
-  constexpr int n = kQuadraturePoints;
-  GaussLegendreRule rule;
-  for (int i = 0; i < (n + 1) / 2; ++i) {
-    double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
-    double dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0;
-      double p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1.0);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) <= 1e-16) break;
-    }
-    // Recompute the derivative at the converged root for the weight.
-    double p0 = 1.0;
-    double p1 = z;
-    for (int k = 2; k <= n; ++k) {
-      const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-      p0 = p1;
-      p1 = p2;
-    }
-    dp = n * (z * p1 - p0) / (z * z - 1.0);
-    const double weight = 2.0 / ((1.0 - z * z) * dp * dp);
-    rule.x[static_cast<std::size_t>(i)] = -z;
-    rule.w[static_cast<std::size_t>(i)] = weight;
-    rule.x[static_cast<std::size_t>(n - 1 - i)] = z;
-    rule.w[static_cast<std::size_t>(n - 1 - i)] = weight;
-  }
-  return rule;
-}
+// Nodes and weights of the kQuadraturePoints-point Gauss-Legendre rule on [-1, 1]: the roots
+// z_i of the Legendre polynomial P_20 and w_i = 2 / ((1 - z_i^2) P_20'(z_i)^2), by Newton's
+// method on the three-term recurrence from cos(pi (i + 3/4) / (n + 1/2)) until the step is at
+// most 1e-16, mirrored for the negative half. Written as exact binary (hexadecimal) literals so
+// that no solve recomputes them; the unit tests check them against the defining properties.
+constexpr GaussLegendreRule kGaussLegendreRule = {
+    {-0x1.fc7b5a0c71cep-1,  -0x1.ed8dba7bd769fp-1, -0x1.d31064173fd92p-1, -0x1.ada0bd5efd6e8p-1,
+     -0x1.7e1f37346a54ep-1, -0x1.45a8d3fa710dbp-1, -0x1.05905c13f7ff7p-1, -0x1.7eaccf15652c4p-2,
+     -0x1.d281636928bc1p-3, -0x1.3973df98b86bp-4,  0x1.3973df98b86bp-4,   0x1.d281636928bc1p-3,
+     0x1.7eaccf15652c4p-2,  0x1.05905c13f7ff7p-1,  0x1.45a8d3fa710dbp-1,  0x1.7e1f37346a54ep-1,
+     0x1.ada0bd5efd6e8p-1,  0x1.d31064173fd92p-1,  0x1.ed8dba7bd769fp-1,  0x1.fc7b5a0c71cep-1},
+    {0x1.209680274e8d9p-6, 0x1.4c9b5ea53b68fp-5, 0x1.00b467df7e473p-4, 0x1.5519fe196e249p-4,
+     0x1.a1817a317a824p-4, 0x1.e41ff31573b41p-4, 0x1.0db2c5db26dfap-3, 0x1.230348f34a539p-3,
+     0x1.31819b52c5993p-3, 0x1.38d6c490a3375p-3, 0x1.38d6c490a3375p-3, 0x1.31819b52c5993p-3,
+     0x1.230348f34a539p-3, 0x1.0db2c5db26dfap-3, 0x1.e41ff31573b41p-4, 0x1.a1817a317a824p-4,
+     0x1.5519fe196e249p-4, 0x1.00b467df7e473p-4, 0x1.4c9b5ea53b68fp-5, 0x1.209680274e8d9p-6}};
 
 // Unit direction of the law at s seconds after the current time, where t_ref is K seconds after
 // it.
@@ -121,6 +95,8 @@ SteeringSolution Unsolved(const SteeringParameters& previous, SolveStatus status
 }
 
 }  // namespace
+
+const ThrustQuadratureRule& GaussLegendreThrustRule() { return kGaussLegendreRule; }
 
 void ValidateSteeringInputs(std::string_view caller, const StageAim& aim, double t,
                             const Eigen::Vector3d& p_I, const Eigen::Vector3d& v_I,
@@ -251,7 +227,7 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
                                const SteeringSolverOptions& options) {
   ValidateSteeringInputs("SolveSteering", aim, t, p_I, v_I, performance, mu, previous,
                          burn_to_depletion, burnout_time, options);
-  const GaussLegendreRule rule = MakeGaussLegendreRule();
+  const GaussLegendreRule& rule = kGaussLegendreRule;
   const double ve = performance.ExhaustVelocity();
   const double tau = performance.mass / performance.mass_flow;
   const double t_available = burnout_time - t;  // may be +infinity for a speed aim

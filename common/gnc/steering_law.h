@@ -34,6 +34,7 @@
 // Derivation, approximations and accuracy: docs/models.md ("Ascent guidance").
 
 #include <Eigen/Dense>
+#include <array>
 #include <string>
 #include <string_view>
 
@@ -114,6 +115,15 @@ struct ThrustIntegrals {
   double s = 0.0;  //!< [m]     S = int (T - s) a ds
   double q = 0.0;  //!< [m s]   Q = int (T - s) a s ds
 };
+
+//! A Gauss-Legendre quadrature rule on [-1, 1]: nodes x (increasing) and weights w [-].
+struct ThrustQuadratureRule {
+  std::array<double, 20> x;
+  std::array<double, 20> w;
+};
+
+//! The 20-point Gauss-Legendre rule of the exact thrust integrals (see the file comment).
+const ThrustQuadratureRule& GaussLegendreThrustRule();
 
 //! Thrust integrals (see the file comment) for exhaust velocity [m/s] and tau = m / m' [s]
 //! over t_go [s]. Throws std::invalid_argument unless exhaust_velocity > 0, tau > 0 and

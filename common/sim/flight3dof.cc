@@ -39,6 +39,13 @@ struct Evaluation {
   double weight = 0.0;        // [N] local gravity times mass
 };
 
+// The atmosphere fit depends on no input, and building it costs as much as a good part of a
+// flight: it is built once, on first use (immutable afterwards; thread-safe initialisation).
+const env::AtmosphereFit& SharedAtmosphere() {
+  static const env::AtmosphereFit fit;
+  return fit;
+}
+
 class Flight3Dof final : public HybridSystem {
  public:
   Flight3Dof(const mission::Mission& mission, const env::WindProfile* wind,
@@ -64,7 +71,14 @@ class Flight3Dof final : public HybridSystem {
 
   int size() const override { return kStateSize; }
 
+  // The first stage of a step is taken at the previous step's end, where the conditions and the
+  // observer have just evaluated the equations of motion in the same mode: it reuses that
+  // evaluation (the cache is invalidated at every mode change).
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+    if (t == cache_t_ && x == cache_x_) {
+      xdot = cache_.xdot;
+      return;
+    }
     xdot = Evaluate(t, x).xdot;
   }
 
@@ -364,7 +378,7 @@ class Flight3Dof final : public HybridSystem {
   gnc::AscentGuidance guidance_;
   gnc::OpenLoopSchedule schedule_;
   std::vector<double> schedule_breaks_;  // the schedule's segment boundaries [s]
-  env::AtmosphereFit atmosphere_;
+  const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
   gnc::StageAim stage1_aim_;
   gnc::StageAim stage2_aim_;
   double staging_threshold_ = 0.0;

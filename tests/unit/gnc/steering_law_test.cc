@@ -272,6 +272,50 @@ double Simpson(F f, double t_go, int n) {
   return sum * h / 3.0;
 }
 
+TEST(ThrustQuadratureRuleTest, IsTheTwentyPointGaussLegendreRule) {
+  const ThrustQuadratureRule& rule = GaussLegendreThrustRule();
+  constexpr int n = 20;
+  // Legendre P_20 and its derivative by the three-term recurrence.
+  const auto legendre = [](double z, double* derivative) {
+    double p0 = 1.0;
+    double p1 = z;
+    for (int k = 2; k <= n; ++k) {
+      const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+      p0 = p1;
+      p1 = p2;
+    }
+    *derivative = n * (z * p1 - p0) / (z * z - 1.0);
+    return p1;
+  };
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    // Symmetric, strictly increasing, inside (-1, 1).
+    EXPECT_EQ(rule.x[ui], -rule.x[static_cast<std::size_t>(n - 1 - i)]) << i;
+    EXPECT_EQ(rule.w[ui], rule.w[static_cast<std::size_t>(n - 1 - i)]) << i;
+    if (i > 0) EXPECT_LT(rule.x[ui - 1], rule.x[ui]) << i;
+    EXPECT_LT(std::abs(rule.x[ui]), 1.0) << i;
+    // A root of P_20 (|P_20'| < 200 here, so rounding leaves a residual of order 1e-14) with
+    // the Gauss weight 2 / ((1 - z^2) P_20'(z)^2).
+    double dp = 0.0;
+    EXPECT_LT(std::abs(legendre(rule.x[ui], &dp)), 1e-13) << i;
+    const double weight = 2.0 / ((1.0 - rule.x[ui] * rule.x[ui]) * dp * dp);
+    EXPECT_NEAR(rule.w[ui], weight, 1e-14 * weight) << i;
+  }
+  // Exact for polynomials of degree 2n - 1 = 39, not for degree 40.
+  for (int k = 0; k <= 40; ++k) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      sum += rule.w[static_cast<std::size_t>(i)] * std::pow(rule.x[static_cast<std::size_t>(i)], k);
+    }
+    const double exact = k % 2 == 1 ? 0.0 : 2.0 / (k + 1);
+    if (k < 2 * n) {
+      EXPECT_NEAR(sum, exact, 4e-16 * 20) << "degree " << k;
+    } else {
+      EXPECT_GT(std::abs(sum - exact), 1e-12) << "degree " << k;
+    }
+  }
+}
+
 TEST(ThrustIntegralsTest, MatchNumericalQuadratureAndTheRocketEquation) {
   // Stage II and stage I burns; Simpson with 20000 intervals has a relative error below 1e-12
   // here (h^4 f'''' / 180 with f analytic and tau - T >= 43 s).
