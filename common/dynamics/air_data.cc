@@ -13,10 +13,20 @@ AirData ComputeAirData(const AirDataInputs& in, const environment::AtmosphereFit
   namespace env = titan::environment;
   AirData out;
   const Eigen::Matrix3d R_IE = env::RotationInertialFromEarthFixed(in.earth_angle);
-  out.position = env::EarthFixedToGeodetic(R_IE.transpose() * in.p_I);
+  const env::GeodeticFrame g = env::EarthFixedToGeodeticFrame(R_IE.transpose() * in.p_I);
+  out.position = g.geodetic;
   out.atmosphere = atmosphere.Evaluate(out.position.height);
   out.v_air_I = env::EarthRelativeVelocity(in.p_I, in.v_I);
-  out.R_IL = R_IE * env::RotationEarthFixedFromLocal(out.position.latitude, out.position.longitude);
+  // RotationEarthFixedFromLocal (earth_frames.h) from the sines and cosines the conversion has.
+  const double sl = g.sin_latitude;
+  const double cl = g.cos_latitude;
+  const double so = g.sin_longitude;
+  const double co = g.cos_longitude;
+  Eigen::Matrix3d R_EL;
+  R_EL << -sl * co, -so, -cl * co,  //
+      -sl * so, co, -cl * so,       //
+      cl, 0.0, -sl;
+  out.R_IL = R_IE * R_EL;
   if (wind != nullptr) {
     const auto sample = wind->Evaluate(out.position.height);
     out.wind_L = sample.wind_L;

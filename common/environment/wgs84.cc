@@ -24,7 +24,8 @@ using wgs84::kSemiMinorAxis;
 constexpr double kMinimumRadius = 50.0e3;  // [m]
 
 // Bowring iterations: each one reduces the latitude error by a factor of order e^4 near the
-// surface and faster far from it; 2 suffice near the surface, the rest is headroom.
+// surface and faster far from it; 2 suffice near the surface, the rest is headroom. The loop
+// ends when the latitude changes by at most kLatitudeTolerance (at least two evaluations).
 constexpr int kMaxIterations = 10;
 constexpr double kLatitudeTolerance = 1e-15;  // [rad], about 6 nm on the surface
 
@@ -56,12 +57,12 @@ Eigen::Vector3d GeodeticToEarthFixed(const Geodetic& geodetic) {
           (n * (1.0 - kEccentricitySquared) + geodetic.height) * sin_lat};
 }
 
-Geodetic EarthFixedToGeodetic(const Eigen::Vector3d& p_E) {
+GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E) {
   if (!p_E.allFinite()) {
     throw std::invalid_argument("EarthFixedToGeodetic: position p_E must be finite (got " +
                                 Str(p_E.x()) + ", " + Str(p_E.y()) + ", " + Str(p_E.z()) + ") m");
   }
-  if (p_E.norm() < kMinimumRadius) {
+  if (!(p_E.squaredNorm() >= kMinimumRadius * kMinimumRadius)) {
     throw std::invalid_argument(
         "EarthFixedToGeodetic: position p_E is " + Str(p_E.norm()) +
         " m from the Earth's centre; geodetic latitude is defined only beyond " +
@@ -70,32 +71,62 @@ Geodetic EarthFixedToGeodetic(const Eigen::Vector3d& p_E) {
   const double x = p_E.x();
   const double y = p_E.y();
   const double z = p_E.z();
-  const double p = std::hypot(x, y);  // distance from the rotation axis
+  const double p = std::sqrt(x * x + y * y);  // distance from the rotation axis
 
   // Bowring (1976): with the parametric (reduced) latitude u, tan(u) = (1 - f) tan(phi),
   //   tan(phi) = (z + e'^2 b sin^3 u) / (p - e^2 a cos^3 u),
-  // started from tan(u) = (a z) / (b p) and iterated on u.
-  double u = std::atan2(kSemiMajorAxis * z, kSemiMinorAxis * p);
-  double latitude = 0.0;
+  // started from tan(u) = (a z) / (b p) and iterated on u. Both angles are carried as
+  // (cosine, sine) pairs, (den, num) for phi, so an iteration costs one square root and no
+  // trigonometric function.
+  double cu = kSemiMinorAxis * p;
+  double su = kSemiMajorAxis * z;
+  double r = std::sqrt(cu * cu + su * su);
+  cu /= r;
+  su /= r;
+  double num = 0.0;
+  double den = 0.0;
+  double sin_lat = 0.0;
+  double cos_lat = 0.0;
   for (int k = 0; k < kMaxIterations; ++k) {
-    const double su = std::sin(u);
-    const double cu = std::cos(u);
-    const double next = std::atan2(z + kSecondEccentricitySquared * kSemiMinorAxis * su * su * su,
-                                   p - kEccentricitySquared * kSemiMajorAxis * cu * cu * cu);
-    const bool converged = k > 0 && std::abs(next - latitude) <= kLatitudeTolerance;
-    latitude = next;
+    num = z + kSecondEccentricitySquared * kSemiMinorAxis * su * su * su;
+    den = p - kEccentricitySquared * kSemiMajorAxis * cu * cu * cu;
+    r = std::sqrt(num * num + den * den);
+    const double s_next = num / r;
+    const double c_next = den / r;
+    // sin(phi_next - phi): the change of the latitude to first order.
+    const bool converged =
+        k > 0 && std::abs(s_next * cos_lat - c_next * sin_lat) <= kLatitudeTolerance;
+    sin_lat = s_next;
+    cos_lat = c_next;
     if (converged) break;
-    u = std::atan2((1.0 - wgs84::kFlattening) * std::sin(latitude), std::cos(latitude));
+    cu = den;
+    su = (1.0 - wgs84::kFlattening) * num;
+    r = std::sqrt(cu * cu + su * su);
+    cu /= r;
+    su /= r;
   }
-  const double sin_lat = std::sin(latitude);
-  const double cos_lat = std::cos(latitude);
+  GeodeticFrame out;
+  out.geodetic.latitude = std::atan2(num, den);
+  out.sin_latitude = sin_lat;
+  out.cos_latitude = cos_lat;
   // h = p cos(phi) + z sin(phi) - a sqrt(1 - e^2 sin^2 phi): well conditioned at the poles and
   // stationary in phi, so a latitude error enters the height only to second order.
-  const double height = p * cos_lat + z * sin_lat -
+  out.geodetic.height = p * cos_lat + z * sin_lat -
                         kSemiMajorAxis * std::sqrt(1.0 - kEccentricitySquared * sin_lat * sin_lat);
-  double longitude = (p > 0.0) ? std::atan2(y, x) : 0.0;
-  if (longitude <= -std::numbers::pi) longitude = std::numbers::pi;  // keep (-pi, pi]
-  return {latitude, longitude, height};
+  if (p > 0.0) {
+    out.geodetic.longitude = std::atan2(y, x);
+    out.sin_longitude = y / p;
+    out.cos_longitude = x / p;
+    if (out.geodetic.longitude <= -std::numbers::pi) {  // keep (-pi, pi]
+      out.geodetic.longitude = std::numbers::pi;
+      out.sin_longitude = 0.0;
+    }
+  }
+  return out;
+}
+
+Geodetic EarthFixedToGeodetic(const Eigen::Vector3d& p_E) {
+  return EarthFixedToGeodeticFrame(p_E).geodetic;
 }
 
 }  // namespace titan::environment

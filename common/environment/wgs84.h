@@ -56,10 +56,24 @@ double PrimeVerticalRadius(double latitude);
 Eigen::Vector3d GeodeticToEarthFixed(const Geodetic& geodetic);
 
 //! Geodetic coordinates of an Earth-fixed position p_E [m]. Bowring's (1976) formula iterated
-//! to convergence on the parametric latitude: sub-micrometre for heights from -10 km to at least
-//! 10,000 km, at the poles and the equator. On the rotation axis the longitude is 0. Throws
-//! std::invalid_argument if a component is not finite or the point lies within 50 km of the
-//! Earth's centre (where the geodetic latitude is not unique).
+//! to convergence on the parametric latitude, with the angles carried as sine-cosine pairs (no
+//! trigonometric function inside the iteration): sub-micrometre for heights from -10 km to at
+//! least 10,000 km, at the poles and the equator. On the rotation axis the longitude is 0.
+//! Throws std::invalid_argument if a component is not finite or the point lies within 50 km of
+//! the Earth's centre (where the geodetic latitude is not unique).
 Geodetic EarthFixedToGeodetic(const Eigen::Vector3d& p_E);
+
+//! Geodetic coordinates with the sines and cosines of their angles, which the conversion has at
+//! hand (for the local north-east-down frame without evaluating them again).
+struct GeodeticFrame {
+  Geodetic geodetic;
+  double sin_latitude = 0.0;   //!< sin(geodetic.latitude) [-], to rounding
+  double cos_latitude = 1.0;   //!< cos(geodetic.latitude) [-], >= 0
+  double sin_longitude = 0.0;  //!< sin(geodetic.longitude) [-] (0 on the rotation axis)
+  double cos_longitude = 1.0;  //!< cos(geodetic.longitude) [-] (1 on the rotation axis)
+};
+
+//! EarthFixedToGeodetic (the same geodetic coordinates, bit for bit) with the sines and cosines.
+GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E);
 
 }  // namespace titan::environment

@@ -147,6 +147,83 @@ TEST(Wgs84, PolesAndAxis) {
   EXPECT_DOUBLE_EQ(anti.longitude, std::numbers::pi);
 }
 
+// The inverse as it was first written (Bowring iterated on atan2, sin and cos until the
+// latitude changes by at most 1e-15 rad): the reference the trigonometry-free iteration must
+// reproduce to rounding.
+Geodetic TrigonometricBowring(const Eigen::Vector3d& p_E) {
+  const double a = wgs84::kSemiMajorAxis;
+  const double b = wgs84::kSemiMinorAxis;
+  const double e2 = wgs84::kEccentricitySquared;
+  const double p = std::hypot(p_E.x(), p_E.y());
+  const double z = p_E.z();
+  double u = std::atan2(a * z, b * p);
+  double latitude = 0.0;
+  for (int k = 0; k < 10; ++k) {
+    const double su = std::sin(u);
+    const double cu = std::cos(u);
+    const double next = std::atan2(z + wgs84::kSecondEccentricitySquared * b * su * su * su,
+                                   p - e2 * a * cu * cu * cu);
+    const bool converged = k > 0 && std::abs(next - latitude) <= 1e-15;
+    latitude = next;
+    if (converged) break;
+    u = std::atan2((1.0 - wgs84::kFlattening) * std::sin(latitude), std::cos(latitude));
+  }
+  const double sl = std::sin(latitude);
+  const double height = p * std::cos(latitude) + z * sl - a * std::sqrt(1.0 - e2 * sl * sl);
+  double longitude = p > 0.0 ? std::atan2(p_E.y(), p_E.x()) : 0.0;
+  if (longitude <= -std::numbers::pi) longitude = std::numbers::pi;
+  return {latitude, longitude, height};
+}
+
+TEST(Wgs84, InverseAgreesWithTheTrigonometricIterationAndGivesItsSinesAndCosines) {
+  // Points from 10 km below the ellipsoid to 10,000 km above it over all latitudes (poles and
+  // equator included) and longitudes: the latitude to a few ulp of pi/2, the height to 1e-8 m
+  // (rounding of the 6.4e6 m terms is 1e-9 m), the longitude exactly (the same atan2), and the
+  // sines and cosines to 4e-16 of the angles returned.
+  double max_latitude = 0.0;
+  double max_height = 0.0;
+  double max_trig = 0.0;
+  for (double lat_deg = -90.0; lat_deg <= 90.0; lat_deg += 1.25) {
+    for (double lon_deg = -180.0; lon_deg <= 180.0; lon_deg += 22.5) {
+      for (double h : {-10e3, 0.0, 1.0, 30e3, 100e3, 185e3, 1e6, 1e7}) {
+        const Eigen::Vector3d p = GeodeticToEarthFixed({lat_deg * kDeg, lon_deg * kDeg, h});
+        const Geodetic reference = TrigonometricBowring(p);
+        const GeodeticFrame f = EarthFixedToGeodeticFrame(p);
+        const Geodetic g = EarthFixedToGeodetic(p);
+        EXPECT_EQ(g.latitude, f.geodetic.latitude);
+        EXPECT_EQ(g.longitude, f.geodetic.longitude);
+        EXPECT_EQ(g.height, f.geodetic.height);
+        EXPECT_EQ(g.longitude, reference.longitude) << lat_deg << " " << lon_deg << " " << h;
+        max_latitude = std::max(max_latitude, std::abs(g.latitude - reference.latitude));
+        max_height = std::max(max_height, std::abs(g.height - reference.height));
+        max_trig = std::max({max_trig, std::abs(f.sin_latitude - std::sin(g.latitude)),
+                             std::abs(f.cos_latitude - std::cos(g.latitude)),
+                             std::abs(f.sin_longitude - std::sin(g.longitude)),
+                             std::abs(f.cos_longitude - std::cos(g.longitude))});
+        EXPECT_GE(f.cos_latitude, 0.0);
+      }
+    }
+  }
+  std::printf(
+      "[ measure  ] geodetic vs trigonometric Bowring: max |dlat| %.3g rad, max |dh| %.3g m, "
+      "max trig error %.3g\n",
+      max_latitude, max_height, max_trig);
+  EXPECT_LT(max_latitude, 1e-15);
+  EXPECT_LT(max_height, 1e-8);
+  EXPECT_LT(max_trig, 4e-16);
+  // On the axis: longitude 0 with its sine and cosine.
+  const GeodeticFrame north = EarthFixedToGeodeticFrame({0.0, 0.0, wgs84::kSemiMinorAxis + 1.0});
+  EXPECT_EQ(north.sin_latitude, 1.0);
+  EXPECT_EQ(north.cos_latitude, 0.0);
+  EXPECT_EQ(north.sin_longitude, 0.0);
+  EXPECT_EQ(north.cos_longitude, 1.0);
+  // The antimeridian from y = -0 is +pi, sine +0, cosine -1.
+  const GeodeticFrame anti = EarthFixedToGeodeticFrame({-wgs84::kSemiMajorAxis, -0.0, 0.0});
+  EXPECT_EQ(anti.geodetic.longitude, std::numbers::pi);
+  EXPECT_EQ(anti.sin_longitude, 0.0);
+  EXPECT_EQ(anti.cos_longitude, -1.0);
+}
+
 TEST(Wgs84, RejectsBadInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   try {
