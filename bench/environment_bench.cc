@@ -4,9 +4,11 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "common/dynamics/air_data.h"
 #include "common/environment/atmosphere_fit.h"
 #include "common/environment/gravity.h"
 #include "common/environment/standard_atmosphere.h"
+#include "common/environment/wgs84.h"
 #include "common/environment/wind_profile.h"
 #include "common/mission/wind_file.h"
 
@@ -72,5 +74,41 @@ void BM_Atmosphere1976Fit(benchmark::State& state) {
   SweepAtmosphere(state, fit);
 }
 BENCHMARK(BM_Atmosphere1976Fit);
+
+}  // namespace
+
+namespace {
+
+// Earth-fixed points of an ascent: the ascent point above, raised from 0 to 200 km (coherent).
+void BM_EarthFixedToGeodetic(benchmark::State& state) {
+  const Eigen::Vector3d up = kPosition.normalized();
+  double h = 0.0;
+  for (auto _ : state) {
+    h = h > 200e3 ? 0.0 : h + 97.3;
+    const Eigen::Vector3d p = kPosition + h * up;
+    benchmark::DoNotOptimize(titan::environment::EarthFixedToGeodetic(p));
+  }
+}
+BENCHMARK(BM_EarthFixedToGeodetic);
+
+// The air data of one derivative pass (geodetic position, atmosphere fit, severe wind, local
+// frame, air-relative velocity and angles), along the same climb.
+void BM_AirData(benchmark::State& state) {
+  const titan::environment::AtmosphereFit fit;
+  const auto wind =
+      titan::mission::ReadWindProfile(std::string(TITAN_DATA_DIR) + "/winds/severe.csv");
+  const Eigen::Vector3d up = kPosition.normalized();
+  titan::dynamics::AirDataInputs in;
+  in.v_I = Eigen::Vector3d(900.0, 400.0, 1200.0);
+  in.R_IB = Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, 0.9, 0.1).normalized()).toRotationMatrix();
+  in.earth_angle = 0.7;
+  double h = 0.0;
+  for (auto _ : state) {
+    h = h > 30e3 ? 0.0 : h + 7.3;
+    in.p_I = kPosition + h * up;
+    benchmark::DoNotOptimize(titan::dynamics::ComputeAirData(in, fit, &wind));
+  }
+}
+BENCHMARK(BM_AirData);
 
 }  // namespace

@@ -34,8 +34,13 @@ struct AxisQuery {
   std::size_t first;     // first stencil node
   std::size_t count;     // stencil nodes: 2, or 2..4 for cubic on an axis other than the last
   bool clamped;          // the coordinate was outside the range (gradient component zero)
-  double t;              // linear: (x - x[i]) / (x[i+1] - x[i])
-  double inv_h;          // linear: 1 / (x[i+1] - x[i])
+  // Cubic: clamped onto the end node `node`, where the Hermite weights are exactly (1, 0, 0, 0)
+  // or (0, 0, 1, 0): the interpolant along the axis is that node's value (its slope does not
+  // enter), so only that node's line is reduced.
+  bool fixed;
+  std::size_t node;
+  double t;      // linear: (x - x[i]) / (x[i+1] - x[i])
+  double inv_h;  // linear: 1 / (x[i+1] - x[i])
   // Cubic: value weights of y[i], d[i], y[i+1], d[i+1] and the weights of the derivative.
   std::array<double, 4> w;
   std::array<double, 4> dw;
@@ -48,25 +53,31 @@ struct AxisQuery {
 // are the basis of HermiteEvaluate (monotone_cubic.cc) with the same arithmetic, computed once
 // per axis instead of once per grid line, so that sum_j w[j] * (y0, d0, y1, d1)[j] in that
 // order is HermiteEvaluate's value bit for bit (and dw its slope).
-void Locate(const std::vector<double>& x, double xq, bool clamped, bool cubic, bool last_axis,
-            AxisQuery& q) {
+void Locate(const std::vector<double>& x, const GridAxisIndex& index, double xq, bool clamped,
+            bool cubic, bool last_axis, AxisQuery& q) {
   q.clamped = clamped;
-  const std::size_t i = FindInterval(x, xq);
+  q.fixed = false;
+  const std::size_t i = index.Find(x, xq);
   q.interval = i;
   q.first = i;
   q.count = 2;
-  const double h = x[i + 1] - x[i];
+  const double h = index.h[i];
   if (!cubic) {
-    q.inv_h = 1.0 / h;
+    q.inv_h = index.inv_h[i];
     q.t = (xq - x[i]) * q.inv_h;
+    return;
+  }
+  if (clamped) {
+    q.fixed = true;
+    q.node = xq == x.front() ? 0 : x.size() - 1;
     return;
   }
   if (!last_axis) {  // slopes at nodes i and i+1 need their neighbours i-1 and i+2
     q.first = i == 0 ? 0 : i - 1;
     q.count = std::min(i + 2, x.size() - 1) - q.first + 1;
     for (std::size_t s = 0; s + 1 < q.count; ++s) {
-      q.h[s] = x[q.first + s + 1] - x[q.first + s];
-      q.inv_h_stencil[s] = 1.0 / q.h[s];
+      q.h[s] = index.h[q.first + s];
+      q.inv_h_stencil[s] = index.inv_h[q.first + s];
     }
   }
   const double t = (xq - x[i]) / h;
@@ -221,6 +232,15 @@ void Reduce(const std::array<std::vector<double>, N>& axes, const double* values
             const double* slopes, const std::array<std::size_t, N>& strides,
             const std::array<AxisQuery, N>& q, std::size_t offset, Dual<N>& r) {
   const AxisQuery& qa = q[A];
+  if (kCubic && qa.fixed) {
+    if constexpr (A == N - 1) {
+      r.v = values[offset + qa.node];
+    } else {
+      Reduce<N, A + 1, kCubic>(axes, values, slopes, strides, q, offset + qa.node * strides[A], r);
+    }
+    r.g[A] = 0.0;
+    return;
+  }
   if constexpr (A == N - 1) {
     const std::size_t i = offset + qa.interval;
     const double y0 = values[i];
@@ -257,6 +277,46 @@ std::string Num(double v) {
 
 }  // namespace
 
+GridAxisIndex::GridAxisIndex(const std::vector<double>& x) {
+  const std::size_t n = x.size();
+  h.resize(n - 1);
+  inv_h.resize(n - 1);
+  double shortest = x[n - 1] - x[0];
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    h[i] = x[i + 1] - x[i];
+    inv_h[i] = 1.0 / h[i];
+    shortest = std::min(shortest, h[i]);
+  }
+  // Buckets no wider than the shortest interval (so a bucket holds at most one interior node),
+  // at least one per interval and at most kMaxBuckets.
+  constexpr double kMaxBuckets = 1024.0;
+  const double range = x[n - 1] - x[0];
+  const double buckets =
+      std::clamp(std::ceil(range / shortest), static_cast<double>(n - 1), kMaxBuckets);
+  inv_bucket_width = buckets / range;
+  bucket_interval.resize(static_cast<std::size_t>(buckets));
+  for (std::size_t b = 0; b < bucket_interval.size(); ++b) {
+    const double edge = x[0] + static_cast<double>(b) / inv_bucket_width;
+    bucket_interval[b] = static_cast<std::uint32_t>(FindInterval(x, std::min(edge, x[n - 1])));
+  }
+}
+
+std::size_t GridAxisIndex::Find(const std::vector<double>& x, double xq) const {
+  const std::size_t last = x.size() - 2;  // the last interval
+  const double u = (xq - x[0]) * inv_bucket_width;
+  const std::size_t buckets = bucket_interval.size();
+  // (signed conversion: a single instruction; u >= 0 here)
+  const std::size_t b = u < static_cast<double>(buckets)
+                            ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u))
+                            : buckets - 1;
+  std::size_t i = bucket_interval[b];
+  // The bucket may be one off by rounding, and holds at most one node: step to the interval
+  // with x[i] <= xq < x[i+1] (or the last interval), as FindInterval.
+  while (i < last && x[i + 1] <= xq) ++i;
+  while (i > 0 && x[i] > xq) --i;
+  return i;
+}
+
 template <int N>
 GridTable<N>::GridTable(std::string name, std::array<std::vector<double>, N> axes,
                         std::vector<double> values, GridInterpolation method, OutOfGrid policy,
@@ -286,6 +346,7 @@ GridTable<N>::GridTable(std::string name, std::array<std::vector<double>, N> axe
       }
     }
   }
+  for (std::size_t k = 0; k < N; ++k) index_[k] = GridAxisIndex(axes_[k]);
   std::size_t expected = 1;
   std::string shape;
   for (std::size_t k = 0; k < N; ++k) {
@@ -341,7 +402,7 @@ GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
       xq = std::clamp(xq, x.front(), x.back());
       clamped = true;
     }
-    Locate(x, xq, clamped, cubic, k == N - 1, q[k]);
+    Locate(x, index_[k], xq, clamped, cubic, k == N - 1, q[k]);
   }
   Dual<N> r;  // Reduce over axes 0..N-1 sets the value and every gradient component
   if (cubic) {

@@ -29,10 +29,28 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace titan::math {
+
+//! What a GridTable derives from one axis at construction for its queries (not part of its
+//! interface): the interval lengths and their inverses, and an index of equal-width buckets over
+//! the axis range for the interval search.
+struct GridAxisIndex {
+  std::vector<double> h;          //!< x[i+1] - x[i] [axis unit]
+  std::vector<double> inv_h;      //!< 1 / h [1 / axis unit]
+  double inv_bucket_width = 0.0;  //!< buckets per axis unit
+  //! Interval of FindInterval (monotone_cubic.h) at each bucket's lower edge.
+  std::vector<std::uint32_t> bucket_interval;
+
+  //! Builds the index of x (at least 2 strictly increasing finite values).
+  explicit GridAxisIndex(const std::vector<double>& x = {0.0, 1.0});
+  //! FindInterval(x, xq) for xq in [x.front(), x.back()] (x the axis the index was built from):
+  //! a bucket look-up and at most a few steps.
+  std::size_t Find(const std::vector<double>& x, double xq) const;
+};
 
 //! Interpolation scheme of a GridTable.
 enum class GridInterpolation {
@@ -100,6 +118,7 @@ class GridTable {
   OutOfGrid policy_;
   std::array<std::string, N> axis_names_;
   std::array<std::size_t, N> strides_{};  //!< flat-index step per axis [-]
+  std::array<GridAxisIndex, N> index_;    //!< per axis: interval lengths and search index
   //! Cubic only: PCHIP node slopes along the last axis, laid out like values_
   //! [value unit / last-axis unit].
   std::vector<double> slopes_;

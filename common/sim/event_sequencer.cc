@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <type_traits>
 
 namespace titan::sim {
 
@@ -127,11 +128,16 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
   };
 
   std::vector<std::size_t> condition_spec;  // StopConditions::events index -> spec index
+  // Reused from one propagation to the next (their storage is kept).
+  StopConditions stop;
+  std::vector<double> breaks;
+  PropagationResult r;
   fire_due();
   while (!done && t < t_max) {
-    StopConditions stop;
     stop.t_stop = t_max;
+    stop.scheduled_times.clear();
     condition_spec.clear();
+    std::size_t events = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (fired[i]) continue;
       const auto& s = specs[i];
@@ -141,21 +147,31 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
       }
       if (!armed_from(s)) continue;
       if (t >= s.armed_time) {
-        const std::string name = s.condition;
-        stop.events.push_back({s.name,
-                               [&system, name](double tt, const Eigen::VectorXd& xx) {
-                                 return system.Condition(name, tt, xx);
-                               },
-                               s.direction});
+        if (events == stop.events.size()) stop.events.emplace_back();
+        ConditionEvent& event = stop.events[events++];
+        event.name = s.name;
+        // The specs outlive the run: the closure holds a pointer to the condition's name (small
+        // enough for std::function to store without allocating).
+        event.condition = [&system, condition = &s.condition](double tt,
+                                                              const Eigen::VectorXd& xx) {
+          return system.Condition(*condition, tt, xx);
+        };
+        event.direction = s.direction;
         condition_spec.push_back(i);
       } else {
         stop.scheduled_times.push_back(s.armed_time);  // land there and arm it
       }
     }
-    const std::vector<double> breaks = system.BreakTimes(t, t_max);
+    stop.events.resize(events);
+    breaks.clear();
+    system.AppendBreakTimes(t, t_max, breaks);
     stop.scheduled_times.insert(stop.scheduled_times.end(), breaks.begin(), breaks.end());
 
-    const PropagationResult r = integrator.Propagate(options, system, t, x, stop, observer);
+    if constexpr (std::is_same_v<Integrator, Propagator>) {
+      integrator.Propagate(options, system, t, x, stop, observer, r);
+    } else {
+      r = integrator.Propagate(options, system, t, x, stop, observer);
+    }
     t = r.t;
     x = r.x;
     out.steps += r.steps;

@@ -81,6 +81,12 @@ class HybridSystem : public OdeSystem {
     (void)t_max;
     return {};
   }
+  //! Appends BreakTimes(t, t_max) to times (not cleared first). The sequencer calls this one with
+  //! a buffer it reuses; a system may override it to fill the buffer without a new vector.
+  virtual void AppendBreakTimes(double t, double t_max, std::vector<double>& times) const {
+    const std::vector<double> b = BreakTimes(t, t_max);
+    times.insert(times.end(), b.begin(), b.end());
+  }
   //! Called when a step lands on a break time (after any events due at that time fired).
   virtual void OnBreakTime(double t, Eigen::VectorXd& x) {
     (void)t;

@@ -178,6 +178,11 @@ class Flight3Dof final : public HybridSystem {
 
   std::vector<double> BreakTimes(double t, double t_max) const override {
     std::vector<double> times;
+    AppendBreakTimes(t, t_max, times);
+    return times;
+  }
+
+  void AppendBreakTimes(double t, double t_max, std::vector<double>& times) const override {
     for (double b : schedule_breaks_) {
       if (b > t && b <= t_max) times.push_back(b);
     }
@@ -193,7 +198,6 @@ class Flight3Dof final : public HybridSystem {
       const double next = guidance_.NextCycleTime(first_cycle_, t);
       if (next <= t_max) times.push_back(next);
     }
-    return times;
   }
 
   void OnBreakTime(double t, Eigen::VectorXd& x) override {

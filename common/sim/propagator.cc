@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -68,6 +69,20 @@ void CheckFinite(const Eigen::VectorXd& x, double t, double h) {
           ") in the step from t = " + Str(t) + " s of length " + Str(h) + " s");
     }
   }
+}
+
+// True if a and b are the same options, field by field (NaN fields are never the same).
+bool SameOptions(const PropagatorOptions& a, const std::optional<PropagatorOptions>& b) {
+  if (!b) return false;
+  const ButcherTableau& ta = a.tableau;
+  const ButcherTableau& tb = b->tableau;
+  const auto same = [](const auto& u, const auto& v) {
+    return u.rows() == v.rows() && u.cols() == v.cols() && u == v;
+  };
+  return ta.stages == tb.stages && ta.order == tb.order && same(ta.c, tb.c) && same(ta.a, tb.a) &&
+         same(ta.b, tb.b) && ta.name == tb.name && a.nominal_step == b->nominal_step &&
+         a.event_time_tolerance == b->event_time_tolerance &&
+         a.max_event_iterations == b->max_event_iterations && a.max_steps == b->max_steps;
 }
 
 }  // namespace
@@ -143,12 +158,14 @@ void ValidatePropagationInputs(std::string_view who, const OdeSystem& system, do
   }
   for (std::size_t i = 0; i < stop.events.size(); ++i) {
     const ConditionEvent& event = stop.events[i];
-    const std::string name =
-        "StopConditions.events[" + std::to_string(i) + "] ('" + event.name + "')";
-    if (!event.condition) throw std::invalid_argument(prefix + name + " has no condition");
+    // The message is built only when it is needed (this runs at every propagation).
+    const auto name = [&]() {
+      return "StopConditions.events[" + std::to_string(i) + "] ('" + event.name + "')";
+    };
+    if (!event.condition) throw std::invalid_argument(prefix + name() + " has no condition");
     if (event.direction != EventDirection::kRising && event.direction != EventDirection::kFalling &&
         event.direction != EventDirection::kEither) {
-      throw std::invalid_argument(prefix + name + " has an unknown direction " +
+      throw std::invalid_argument(prefix + name() + " has an unknown direction " +
                                   std::to_string(static_cast<int>(event.direction)));
     }
   }
@@ -220,16 +237,37 @@ double Propagator::LocateEvent(const PropagatorOptions& options, const OdeSystem
 PropagationResult Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& system,
                                         double t0, const Eigen::VectorXd& x0,
                                         const StopConditions& stop, const StepObserver& observer) {
-  std::string why;
-  if (!options.Validate(&why)) {
-    throw std::invalid_argument("Propagator: PropagatorOptions." + why);
+  PropagationResult result;
+  Propagate(options, system, t0, x0, stop, observer, result);
+  return result;
+}
+
+void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& system, double t0,
+                           const Eigen::VectorXd& x0, const StopConditions& stop,
+                           const StepObserver& observer, PropagationResult& result) {
+  if (!SameOptions(options, validated_options_)) {
+    std::string why;
+    if (!options.Validate(&why)) {
+      throw std::invalid_argument("Propagator: PropagatorOptions." + why);
+    }
+    validated_options_ = options;  // a sequence of propagations validates its options once
   }
   ValidatePropagationInputs("Propagator", system, t0, x0, stop);
   const ButcherTableau& tableau = options.tableau;
   const int m = static_cast<int>(stop.events.size());
   const double tol = options.event_time_tolerance;
 
-  PropagationResult result;
+  // Every field is set again; the vectors keep their storage.
+  result.reason = StopReason::kStopTime;
+  result.event_index = -1;
+  result.scheduled_index = -1;
+  result.simultaneous_events.clear();
+  result.t = t0;
+  result.step_start_t = t0;
+  result.last_step = 0.0;
+  result.steps = 0;
+  result.derivative_evaluations = 0;
+  result.event_iterations = 0;
   t_ = t0;
   x_ = x0;
   x_start_ = x0;
@@ -245,16 +283,18 @@ PropagationResult Propagator::Propagate(const PropagatorOptions& options, const 
     result.step_start_t = t_start;
     result.step_start_x = x_start_;
     result.last_step = last_step;
-    return result;
   };
 
   while (true) {
     if (t_ == target.t) {
       result.scheduled_index = target.scheduled_index;
-      return finish(target.scheduled_index >= 0 ? StopReason::kScheduledTime
-                                                : StopReason::kStopTime);
+      finish(target.scheduled_index >= 0 ? StopReason::kScheduledTime : StopReason::kStopTime);
+      return;
     }
-    if (result.steps >= options.max_steps) return finish(StopReason::kStepLimit);
+    if (result.steps >= options.max_steps) {
+      finish(StopReason::kStepLimit);
+      return;
+    }
 
     double h = options.nominal_step;
     bool landing = false;
@@ -323,7 +363,8 @@ PropagationResult Propagator::Propagate(const PropagatorOptions& options, const 
     x_start_.swap(x_);
     x_.swap(x_b_);
     if (observer) observer(t_, x_);
-    return finish(StopReason::kEvent);
+    finish(StopReason::kEvent);
+    return;
   }
 }
 

@@ -27,6 +27,7 @@
 
 #include <Eigen/Dense>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -118,8 +119,9 @@ struct StopTarget {
 };
 StopTarget NextStopTarget(const StopConditions& stop, double t);
 
-//! Runge-Kutta propagator. Holds only scratch reused across calls (so Propagate is not const and
-//! an object must not be shared between threads); results depend on the arguments alone.
+//! Runge-Kutta propagator. Holds only scratch reused across calls, and the options it last
+//! validated (so Propagate is not const and an object must not be shared between threads);
+//! results depend on the arguments alone.
 class Propagator {
  public:
   //! Integrates system from (t0, x0) until the first stop condition (see the file comment).
@@ -130,6 +132,11 @@ class Propagator {
   PropagationResult Propagate(const PropagatorOptions& options, const OdeSystem& system, double t0,
                               const Eigen::VectorXd& x0, const StopConditions& stop,
                               const StepObserver& observer = nullptr);
+  //! The same, into result: every field is set, and its vectors keep their storage, so a
+  //! sequence of propagations allocates nothing once the buffers are sized.
+  void Propagate(const PropagatorOptions& options, const OdeSystem& system, double t0,
+                 const Eigen::VectorXd& x0, const StopConditions& stop,
+                 const StepObserver& observer, PropagationResult& result);
 
  private:
   // Locates event i in (0, hb] of the step from (t_, x_) (first stage in workspace_), with the
@@ -138,6 +145,7 @@ class Propagator {
                      const StopConditions& stop, int i, double hb, PropagationResult& result);
 
   RungeKuttaWorkspace workspace_;
+  std::optional<PropagatorOptions> validated_options_;  // the options last found valid
   double t_ = 0.0;               // [s] current time (start of the step being taken)
   Eigen::VectorXd x_;            // state at t_
   Eigen::VectorXd x_start_;      // state at the start of the last accepted step

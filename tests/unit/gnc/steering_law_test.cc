@@ -292,7 +292,9 @@ TEST(ThrustQuadratureRuleTest, IsTheTwentyPointGaussLegendreRule) {
     // Symmetric, strictly increasing, inside (-1, 1).
     EXPECT_EQ(rule.x[ui], -rule.x[static_cast<std::size_t>(n - 1 - i)]) << i;
     EXPECT_EQ(rule.w[ui], rule.w[static_cast<std::size_t>(n - 1 - i)]) << i;
-    if (i > 0) EXPECT_LT(rule.x[ui - 1], rule.x[ui]) << i;
+    if (i > 0) {
+      EXPECT_LT(rule.x[ui - 1], rule.x[ui]) << i;
+    }
     EXPECT_LT(std::abs(rule.x[ui]), 1.0) << i;
     // A root of P_20 (|P_20'| < 200 here, so rounding leaves a residual of order 1e-14) with
     // the Gauss weight 2 / ((1 - z^2) P_20'(z)^2).
