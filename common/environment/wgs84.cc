@@ -76,13 +76,13 @@ GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E) {
   // Bowring (1976): with the parametric (reduced) latitude u, tan(u) = (1 - f) tan(phi),
   //   tan(phi) = (z + e'^2 b sin^3 u) / (p - e^2 a cos^3 u),
   // started from tan(u) = (a z) / (b p) and iterated on u. Both angles are carried as
-  // (cosine, sine) pairs, (den, num) for phi, so an iteration costs one square root and no
-  // trigonometric function.
+  // (cosine, sine) pairs, (den, num) for phi, so an iteration costs two square roots, two
+  // divisions and no trigonometric function.
   double cu = kSemiMinorAxis * p;
   double su = kSemiMajorAxis * z;
-  double r = std::sqrt(cu * cu + su * su);
-  cu /= r;
-  su /= r;
+  double inv = 1.0 / std::sqrt(cu * cu + su * su);
+  cu *= inv;
+  su *= inv;
   double num = 0.0;
   double den = 0.0;
   double sin_lat = 0.0;
@@ -90,20 +90,20 @@ GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E) {
   for (int k = 0; k < kMaxIterations; ++k) {
     num = z + kSecondEccentricitySquared * kSemiMinorAxis * su * su * su;
     den = p - kEccentricitySquared * kSemiMajorAxis * cu * cu * cu;
-    r = std::sqrt(num * num + den * den);
-    const double s_next = num / r;
-    const double c_next = den / r;
+    inv = 1.0 / std::sqrt(num * num + den * den);
+    const double s_next = num * inv;
+    const double c_next = den * inv;
     // sin(phi_next - phi): the change of the latitude to first order.
     const bool converged =
         k > 0 && std::abs(s_next * cos_lat - c_next * sin_lat) <= kLatitudeTolerance;
     sin_lat = s_next;
     cos_lat = c_next;
     if (converged) break;
-    cu = den;
-    su = (1.0 - wgs84::kFlattening) * num;
-    r = std::sqrt(cu * cu + su * su);
-    cu /= r;
-    su /= r;
+    // tan(u) = (1 - f) tan(phi); (cos u, sin u) is (den, (1 - f) num) normalised.
+    inv = 1.0 / std::sqrt(den * den +
+                          (1.0 - wgs84::kFlattening) * (1.0 - wgs84::kFlattening) * num * num);
+    cu = den * inv;
+    su = (1.0 - wgs84::kFlattening) * num * inv;
   }
   GeodeticFrame out;
   out.geodetic.latitude = std::atan2(num, den);

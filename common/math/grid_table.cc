@@ -47,6 +47,10 @@ struct AxisQuery {
   // Cubic, axis other than the last: lengths of the stencil intervals and their inverses.
   std::array<double, kMaxStencil - 1> h;
   std::array<double, kMaxStencil - 1> inv_h_stencil;
+  // Cubic, axis other than the last: grid constants of the slope derivatives at the interval's
+  // two nodes (GridAxisIndex::slope_c0 and slope_c1).
+  std::array<double, 2> slope_c0;
+  std::array<double, 2> slope_c1;
 };
 
 // Interval, stencil and weights for coordinate xq (inside the axis range). The cubic weights
@@ -79,6 +83,8 @@ void Locate(const std::vector<double>& x, const GridAxisIndex& index, double xq,
       q.h[s] = index.h[q.first + s];
       q.inv_h_stencil[s] = index.inv_h[q.first + s];
     }
+    q.slope_c0 = {index.slope_c0[i], index.slope_c0[i + 1]};
+    q.slope_c1 = {index.slope_c1[i], index.slope_c1[i + 1]};
   }
   const double t = (xq - x[i]) / h;
   const double t2 = t * t;
@@ -88,8 +94,9 @@ void Locate(const std::vector<double>& x, const GridAxisIndex& index, double xq,
   const double h01 = -2.0 * t3 + 3.0 * t2;
   const double h11 = t3 - t2;
   q.w = {h00, h10 * h, h01, h11 * h};
-  q.dw = {(6.0 * t2 - 6.0 * t) / h, 3.0 * t2 - 4.0 * t + 1.0, (-6.0 * t2 + 6.0 * t) / h,
-          3.0 * t2 - 2.0 * t};
+  // (-6 t^2 + 6 t) / h is exactly -(6 t^2 - 6 t) / h: one division.
+  const double dw0 = (6.0 * t2 - 6.0 * t) / h;
+  q.dw = {dw0, 3.0 * t2 - 4.0 * t + 1.0, -dw0, 3.0 * t2 - 2.0 * t};
 }
 
 // Hermite form with weights w on (y0, d0, y1, d1), summed in HermiteEvaluate's order.
@@ -117,7 +124,8 @@ inline bool NegativeAbove(double v, double g) { return v != 0.0 ? v < 0.0 : g < 
 // End-node slope of MonotoneSlopes (monotone_cubic.cc), same arithmetic term for term for the
 // value, with its derivatives with respect to the data in the gradient components above axis A.
 template <int N, int A>
-void EndSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Dual<N>& d) {
+void EndSlope(double h0, double h1, double inv_sum, const Dual<N>& del0, const Dual<N>& del1,
+              Dual<N>& d) {
   const double lin = ((2.0 * h0 + h1) * del0.v - h0 * del1.v) / (h0 + h1);
   d.v = lin;
   if (std::signbit(d.v) != std::signbit(del0.v)) {
@@ -129,7 +137,7 @@ void EndSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Du
   for (int m = A + 1; m < N; ++m) {
     const double a = del0.g[m];
     const double b = del1.g[m];
-    const double lin_g = ((2.0 * h0 + h1) * a - h0 * b) / (h0 + h1);
+    const double lin_g = ((2.0 * h0 + h1) * a - h0 * b) * inv_sum;  // inv_sum = 1 / (h0 + h1)
     const bool neg_lin = NegativeAbove(lin, lin_g);
     const bool neg0 = NegativeAbove(del0.v, a);
     const bool neg1 = NegativeAbove(del1.v, b);
@@ -148,7 +156,8 @@ void EndSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Du
 // Interior-node slope of MonotoneSlopes (weighted harmonic mean), same arithmetic for the value,
 // with its derivatives. h0, del0 belong to the interval left of the node, h1, del1 to the right.
 template <int N, int A>
-void InteriorSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Dual<N>& d) {
+void InteriorSlope(double h0, double h1, double inv_w_w1, double inv_w_w2, const Dual<N>& del0,
+                   const Dual<N>& del1, Dual<N>& d) {
   const double w1 = 2.0 * h1 + h0;
   const double w2 = h1 + 2.0 * h0;
   const bool zero0 = del0.v == 0.0;
@@ -157,12 +166,15 @@ void InteriorSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del
   for (int m = A + 1; m < N; ++m) d.g[m] = 0.0;
   if (!zero0 && !zero1) {
     if (std::signbit(del0.v) != std::signbit(del1.v)) return;  // locally zero
-    d.v = (w1 + w2) / (w1 / del0.v + w2 / del1.v);
-    // d = W / S with S = w1/del0 + w2/del1, so dd/ddel_j = d^2 w_j / (W del_j^2).
-    const double r0 = d.v / del0.v;
-    const double r1 = d.v / del1.v;
-    const double c0 = r0 * r0 * w1 / (w1 + w2);
-    const double c1 = r1 * r1 * w2 / (w1 + w2);
+    const double q0 = w1 / del0.v;
+    const double q1 = w2 / del1.v;
+    d.v = (w1 + w2) / (q0 + q1);
+    // d = W / S with S = q0 + q1, q_j = w_j / del_j, so dd/ddel_j = d^2 w_j / (W del_j^2)
+    // = (d q_j)^2 / (W w_j): no division beyond the value's (1 / (W w_j) depends on the grid).
+    const double dq0 = d.v * q0;
+    const double dq1 = d.v * q1;
+    const double c0 = dq0 * dq0 * inv_w_w1;
+    const double c1 = dq1 * dq1 * inv_w_w2;
     for (int m = A + 1; m < N; ++m) d.g[m] = c0 * del0.g[m] + c1 * del1.g[m];
     return;
   }
@@ -207,11 +219,11 @@ void CubicAlong(const std::vector<double>& x, const AxisQuery& q,
       d[e].v = del[0].v;
       for (int m = A + 1; m < N; ++m) d[e].g[m] = del[0].g[m];
     } else if (k == 0) {
-      EndSlope<N, A>(h[0], h[1], del[0], del[1], d[e]);
+      EndSlope<N, A>(h[0], h[1], q.slope_c0[e], del[0], del[1], d[e]);
     } else if (k == n - 1) {
-      EndSlope<N, A>(h[s - 1], h[s - 2], del[s - 1], del[s - 2], d[e]);
+      EndSlope<N, A>(h[s - 1], h[s - 2], q.slope_c0[e], del[s - 1], del[s - 2], d[e]);
     } else {
-      InteriorSlope<N, A>(h[s - 1], h[s], del[s - 1], del[s], d[e]);
+      InteriorSlope<N, A>(h[s - 1], h[s], q.slope_c0[e], q.slope_c1[e], del[s - 1], del[s], d[e]);
     }
   }
   const Dual<N>& y0 = y[q.interval - q.first];
@@ -286,6 +298,21 @@ GridAxisIndex::GridAxisIndex(const std::vector<double>& x) {
     h[i] = x[i + 1] - x[i];
     inv_h[i] = 1.0 / h[i];
     shortest = std::min(shortest, h[i]);
+  }
+  // Slope-derivative constants per node (see AxisQuery): interior nodes 1 / (W w1) and
+  // 1 / (W w2) of the harmonic mean, with w1 = 2 h_right + h_left, w2 = h_right + 2 h_left,
+  // W = w1 + w2; end nodes 1 / (h0 + h1) of the end-slope formula (in slope_c0).
+  slope_c0.assign(n, 0.0);
+  slope_c1.assign(n, 0.0);
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double w1 = 2.0 * h[k] + h[k - 1];
+    const double w2 = h[k] + 2.0 * h[k - 1];
+    slope_c0[k] = 1.0 / ((w1 + w2) * w1);
+    slope_c1[k] = 1.0 / ((w1 + w2) * w2);
+  }
+  if (n > 2) {
+    slope_c0[0] = 1.0 / (h[0] + h[1]);
+    slope_c0[n - 1] = 1.0 / (h[n - 2] + h[n - 3]);
   }
   // Buckets no wider than the shortest interval (so a bucket holds at most one interior node),
   // at least one per interval and at most kMaxBuckets.

@@ -44,6 +44,12 @@ struct GridAxisIndex {
   double inv_bucket_width = 0.0;  //!< buckets per axis unit
   //! Interval of FindInterval (monotone_cubic.h) at each bucket's lower edge.
   std::vector<std::uint32_t> bucket_interval;
+  //! Per node, constants of the derivatives of the PCHIP node slopes: at an interior node
+  //! 1 / (W w1) and 1 / (W w2) of the weighted harmonic mean (w1 = 2 h_right + h_left,
+  //! w2 = h_right + 2 h_left, W = w1 + w2); at an end node slope_c0 is 1 / (h0 + h1) of the
+  //! end-slope formula. Zero where unused (two-node axes).
+  std::vector<double> slope_c0;
+  std::vector<double> slope_c1;
 
   //! Builds the index of x (at least 2 strictly increasing finite values).
   explicit GridAxisIndex(const std::vector<double>& x = {0.0, 1.0});
