@@ -75,6 +75,37 @@ ValueSlope WholeLine(const std::vector<double>& x, const std::vector<double>& y,
 // ---------------------------------------------------------------------------------------------
 // Validation
 
+// The bucket index of the interval search gives FindInterval's interval everywhere in the range:
+// at and next to every node (where rounding of the bucket number matters), at random points,
+// on random axes, on an axis with intervals of very different lengths (the aerodynamic Mach
+// grid) and on one whose shortest interval would need more buckets than the cap.
+TEST(GridAxisIndexTest, FindIsFindIntervalOverTheRange) {
+  std::mt19937 rng(71);
+  std::vector<std::vector<double>> axes{{0.0, 0.5, 0.7, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.5,
+                                         2.0, 2.5, 3.0, 3.5, 5.0, 6.0, 8.0, 10.0},
+                                        {-1.0, 1.0},
+                                        {0.0, 1e-6, 1.0, 2.0, 1e4}};
+  for (std::size_t n : {2u, 3u, 5u, 9u, 19u}) axes.push_back(RandomAxis(rng, n, -3.0));
+  for (const std::vector<double>& x : axes) {
+    const GridAxisIndex index(x);
+    std::vector<double> queries;
+    for (double node : x) {
+      queries.push_back(node);
+      queries.push_back(std::nextafter(node, -1e300));
+      queries.push_back(std::nextafter(node, 1e300));
+    }
+    for (int k = 0; k < 2000; ++k) queries.push_back(Uniform(rng, x.front(), x.back()));
+    for (double xq : queries) {
+      if (!(xq >= x.front() && xq <= x.back())) continue;
+      ASSERT_EQ(index.Find(x, xq), FindInterval(x, xq)) << "axis of " << x.size() << " x " << xq;
+    }
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+      EXPECT_EQ(index.h[i], x[i + 1] - x[i]);
+      EXPECT_EQ(index.inv_h[i], 1.0 / (x[i + 1] - x[i]));
+    }
+  }
+}
+
 TEST(GridTableValidation, AxisWithFewerThanTwoPointsThrowsNamingTheAxis) {
   const std::string named =
       ConstructionError<2>({{{0.0, 1.0}, {0.5}}}, {1.0, 2.0}, {"mach", "alpha"});
@@ -171,6 +202,47 @@ TEST(GridTableOutOfGrid, ClampUsesTheEdgeValueAndZeroesThatGradientComponent) {
     EXPECT_EQ(corner.value, t.NodeValue({0, 0}));
     EXPECT_EQ(corner.gradient[0], 0.0);
     EXPECT_EQ(corner.gradient[1], 0.0);
+  }
+}
+
+// A clamped cubic axis reduces only its end node's line (the Hermite weights there are exactly
+// those of the node value): the same value and other gradient components as the full
+// interpolation at the edge coordinate, bit for bit, for each axis and each end of a 3-D table,
+// and for two axes clamped at once.
+TEST(GridTableOutOfGrid, ClampedCubicAxesGiveTheEdgeInterpolationExactly) {
+  std::mt19937 rng(13);
+  for (int kind = 0; kind < 3; ++kind) {
+    const Table3 t("CN",
+                   {RandomAxis(rng, 6, 0.0), RandomAxis(rng, 5, -1.0), RandomAxis(rng, 4, 2.0)},
+                   RandomValues(rng, std::size_t{6} * 5 * 4, kind), kCubic);
+    for (int n = 0; n < 50; ++n) {
+      std::array<double, 3> p;
+      for (std::size_t k = 0; k < 3; ++k)
+        p[k] =
+            Uniform(rng, t.axis(static_cast<int>(k)).front(), t.axis(static_cast<int>(k)).back());
+      for (int mask = 1; mask < 8; ++mask) {
+        if (mask == 7) continue;  // every axis clamped: a node value, checked elsewhere
+        std::array<double, 3> edge = p;
+        std::array<double, 3> out = p;
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (!(mask & (1 << k))) continue;
+          const std::vector<double>& x = t.axis(static_cast<int>(k));
+          const bool high = (n + static_cast<int>(k)) % 2 == 0;
+          edge[k] = high ? x.back() : x.front();
+          out[k] = high ? x.back() + 0.5 : x.front() - 0.5;
+        }
+        const auto want = t.Evaluate(edge);
+        const auto got = t.Evaluate(out);
+        ASSERT_EQ(got.value, want.value) << "kind " << kind << " mask " << mask;
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (mask & (1 << k)) {
+            EXPECT_EQ(got.gradient[k], 0.0);
+          } else {
+            EXPECT_EQ(got.gradient[k], want.gradient[k]) << "kind " << kind << " mask " << mask;
+          }
+        }
+      }
+    }
   }
 }
 
