@@ -56,9 +56,11 @@ struct AxisQuery {
 // Interval, stencil and weights for coordinate xq (inside the axis range). The cubic weights
 // are the basis of HermiteEvaluate (monotone_cubic.cc) with the same arithmetic, computed once
 // per axis instead of once per grid line, so that sum_j w[j] * (y0, d0, y1, d1)[j] in that
-// order is HermiteEvaluate's value bit for bit (and dw its slope).
+// order is HermiteEvaluate's value bit for bit, and on axis 0 dw its slope bit for bit (on the
+// later axes the derivative weights multiply by 1 / h instead of dividing: last-bit
+// differences in gradient components that no whole-line reference defines).
 void Locate(const std::vector<double>& x, const GridAxisIndex& index, double xq, bool clamped,
-            bool cubic, bool last_axis, AxisQuery& q) {
+            bool cubic, bool first_axis, bool last_axis, AxisQuery& q) {
   q.clamped = clamped;
   q.fixed = false;
   const std::size_t i = index.Find(x, xq);
@@ -94,8 +96,8 @@ void Locate(const std::vector<double>& x, const GridAxisIndex& index, double xq,
   const double h01 = -2.0 * t3 + 3.0 * t2;
   const double h11 = t3 - t2;
   q.w = {h00, h10 * h, h01, h11 * h};
-  // (-6 t^2 + 6 t) / h is exactly -(6 t^2 - 6 t) / h: one division.
-  const double dw0 = (6.0 * t2 - 6.0 * t) / h;
+  // (-6 t^2 + 6 t) / h is exactly -(6 t^2 - 6 t) / h: one division (none after axis 0).
+  const double dw0 = first_axis ? (6.0 * t2 - 6.0 * t) / h : (6.0 * t2 - 6.0 * t) * index.inv_h[i];
   q.dw = {dw0, 3.0 * t2 - 4.0 * t + 1.0, -dw0, 3.0 * t2 - 2.0 * t};
 }
 
@@ -429,7 +431,7 @@ GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
       xq = std::clamp(xq, x.front(), x.back());
       clamped = true;
     }
-    Locate(x, index_[k], xq, clamped, cubic, k == N - 1, q[k]);
+    Locate(x, index_[k], xq, clamped, cubic, k == 0, k == N - 1, q[k]);
   }
   Dual<N> r;  // Reduce over axes 0..N-1 sets the value and every gradient component
   if (cubic) {

@@ -163,10 +163,7 @@ class Flight3Dof final : public HybridSystem {
     }
     if (name == "stage2_depletion") {
       stage2_burning_ = false;
-      if (guidance_failure_.empty()) {
-        guidance_failure_ = "stage II propellant depleted at t = " + std::to_string(t) +
-                            " s before the guidance cutoff";
-      }
+      if (failure_.kind == Failure::kNone) failure_ = {Failure::kDepleted, false, t, {}};
     }
     if (name == "stage2_shutdown") {
       hold_direction_ = Attitude(t, x).col(0);
@@ -247,7 +244,24 @@ class Flight3Dof final : public HybridSystem {
   double cutoff_mass() const { return cutoff_mass_; }
   double max_q_at_event() const { return max_q_at_event_; }  //!< [Pa], 0 if none
   bool in_stage0() const { return configuration_ == Configuration::kStage0; }
-  const std::string& guidance_failure() const { return guidance_failure_; }
+  //! Why the flight failed ("" if it did not); the message is built only here.
+  std::string guidance_failure() const {
+    const std::string stage = failure_.stage1 ? "stage I" : "stage II";
+    switch (failure_.kind) {
+      case Failure::kNone:
+        return "";
+      case Failure::kDepleted:
+        return "stage II propellant depleted at t = " + std::to_string(failure_.t) +
+               " s before the guidance cutoff";
+      case Failure::kNoPropellant:
+        return stage + " has no propellant left for guidance at t = " + std::to_string(failure_.t) +
+               " s";
+      case Failure::kNoSolution:
+        return stage + " guidance has no solution at t = " + std::to_string(failure_.t) + " s (" +
+               std::string(gnc::ToString(failure_.status)) + ")";
+    }
+    return "";
+  }
 
  private:
   // Stage II mass when its engines starve: dry mass, payload and the trapped residual (the
@@ -354,11 +368,7 @@ class Flight3Dof final : public HybridSystem {
     const double burnout = stage1 ? stage1_ignition_ + stage.depletion_burn_time()
                                   : t + (x[6] - Stage2DepletionMass()) / stage.total_flow();
     if (!(burnout > t)) {
-      if (guidance_failure_.empty()) {
-        guidance_failure_ = std::string(stage1 ? "stage I" : "stage II") +
-                            " has no propellant left for guidance at t = " + std::to_string(t) +
-                            " s";
-      }
+      if (failure_.kind == Failure::kNone) failure_ = {Failure::kNoPropellant, stage1, t, {}};
       return;
     }
     const auto r =
@@ -367,11 +377,9 @@ class Flight3Dof final : public HybridSystem {
     held_ = r.parameters;
     if (!held_.valid) {
       // No parameters to fly yet: the attitude holds; a later converged cycle clears this.
-      guidance_failure_ = std::string(stage1 ? "stage I" : "stage II") +
-                          " guidance has no solution at t = " + std::to_string(t) + " s (" +
-                          std::string(gnc::ToString(r.solve_status)) + ")";
+      failure_ = {Failure::kNoSolution, stage1, t, r.solve_status};
     } else if (r.action == gnc::CycleAction::kSolved) {
-      guidance_failure_.clear();
+      failure_ = {};
     }
   }
 
@@ -403,7 +411,15 @@ class Flight3Dof final : public HybridSystem {
   Eigen::Vector3d hold_direction_ = Eigen::Vector3d::UnitX();
   double cutoff_mass_ = 0.0;
   double max_q_at_event_ = 0.0;
-  std::string guidance_failure_;
+  // Why the flight failed, kept as data (a failing guidance cycle repeats every second; the
+  // message is built once, by guidance_failure()).
+  struct Failure {
+    enum Kind { kNone, kDepleted, kNoPropellant, kNoSolution } kind = kNone;
+    bool stage1 = false;
+    double t = 0.0;  // [s]
+    gnc::SolveStatus status = gnc::SolveStatus::kConverged;
+  };
+  Failure failure_;
 
   mutable Evaluation cache_;
   mutable double cache_t_ = std::numeric_limits<double>::quiet_NaN();
@@ -509,12 +525,13 @@ FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindPro
   result.steps = run.steps;
   result.derivative_evaluations = run.derivative_evaluations;
   result.poi = flight.Sample(run.t, run.x);
-  result.completed = run.terminated && flight.guidance_failure().empty();
+  const std::string failure = flight.guidance_failure();
+  result.completed = run.terminated && failure.empty();
   if (!run.terminated) {
     result.message =
         "the flight did not reach upper-stage separation by t = " + std::to_string(run.t) + " s";
   }
-  if (!flight.guidance_failure().empty()) result.message = flight.guidance_failure();
+  if (!failure.empty()) result.message = failure;
   result.cutoff_mass = flight.cutoff_mass();
   result.margin = mission.propellant_margin().Margin(result.cutoff_mass);
   return result;
