@@ -499,6 +499,10 @@ FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindPro
 
   FlightResult result;
   auto observe = [&](double t, const Eigen::VectorXd& x) {
+    // Outside stage 0 and the load-relief window a step end has nothing to record: no sample
+    // (and no evaluation of the equations of motion for it).
+    const bool relief = t >= load_relief_start && t <= load_relief_end;
+    if (!keep_history && !relief && !flight.in_stage0()) return;
     const FlightSample s = flight.Sample(t, x);
     if (flight.in_stage0()) {
       result.max_dynamic_pressure = std::max(result.max_dynamic_pressure, s.dynamic_pressure);
