@@ -59,8 +59,9 @@ struct AxisQuery {
 // order is HermiteEvaluate's value bit for bit, and on axis 0 dw its slope bit for bit (on the
 // later axes the derivative weights multiply by 1 / h instead of dividing: last-bit
 // differences in gradient components that no whole-line reference defines).
-void Locate(const std::vector<double>& x, const GridAxisIndex& index, double xq, bool clamped,
-            bool cubic, bool first_axis, bool last_axis, AxisQuery& q) {
+[[gnu::always_inline]] inline void Locate(const std::vector<double>& x, const GridAxisIndex& index,
+                                          double xq, bool clamped, bool cubic, bool first_axis,
+                                          bool last_axis, AxisQuery& q) {
   q.clamped = clamped;
   q.fixed = false;
   const std::size_t i = index.Find(x, xq);
@@ -242,9 +243,11 @@ void CubicAlong(const std::vector<double>& x, const AxisQuery& q,
 // once by MonotoneSlopes on whole lines (they depend on the data only); along the others the
 // stencil values come from recursing into axis A+1.
 template <int N, int A, bool kCubic>
-void Reduce(const std::array<std::vector<double>, N>& axes, const double* values,
-            const double* slopes, const std::array<std::size_t, N>& strides,
-            const std::array<AxisQuery, N>& q, std::size_t offset, Dual<N>& r) {
+[[gnu::always_inline]] inline void Reduce(const std::array<std::vector<double>, N>& axes,
+                                          const double* values, const double* slopes,
+                                          const std::array<std::size_t, N>& strides,
+                                          const std::array<AxisQuery, N>& q, std::size_t offset,
+                                          Dual<N>& r) {
   const AxisQuery& qa = q[A];
   if (kCubic && qa.fixed) {
     if constexpr (A == N - 1) {
