@@ -15,6 +15,7 @@ option(TITAN_BUILD_TESTS "Build the unit, validation and integration tests" ON)
 option(TITAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TITAN_BUILD_SERVICE "Build the DDS server, client and wire types" ON)
 set(TITAN_SANITIZE "" CACHE STRING "Sanitizers: '', 'address;undefined' or 'thread'")
+option(TITAN_NATIVE "Optimise for the build machine CPU (-march=native); default: portable" OFF)
 
 # Dependencies: every one is a Debian 12 package (deploy/install-deps.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -36,6 +37,16 @@ endif()
 add_library(titan_warnings INTERFACE)
 target_compile_options(titan_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${TITAN_WERROR}>:-Werror>)
+if(TITAN_NATIVE)
+  # Opt-in only: binaries then run only on CPUs with the build machine's instruction set. On an
+  # AVX-512 machine g++ 12 reports false positives inside its own intrinsics headers as inlined
+  # into Eigen (maybe-uninitialized on the `__m256d __Y = __Y;` of avxintrin.h, GCC bug 105593;
+  # array-bounds on full-width loads of fixed-size vectors), which -Werror would make errors.
+  add_compile_options(-march=native)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized -Wno-array-bounds)
+  endif()
+endif()
 if(TITAN_SANITIZE)
   list(JOIN TITAN_SANITIZE "," _titan_san)
   add_compile_options(-fsanitize=${_titan_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
