@@ -53,6 +53,24 @@ struct AxisQuery {
   std::array<double, 2> slope_c1;
 };
 
+// GridAxisIndex::Find, inlined into the table queries.
+[[gnu::always_inline]] inline std::size_t FindIndexed(const GridAxisIndex& index,
+                                                      const std::vector<double>& x, double xq) {
+  const std::size_t last = x.size() - 2;  // the last interval
+  const double u = (xq - x[0]) * index.inv_bucket_width;
+  const std::size_t buckets = index.bucket_interval.size();
+  // (signed conversion: a single instruction; u >= 0 here)
+  const std::size_t b = u < static_cast<double>(buckets)
+                            ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u))
+                            : buckets - 1;
+  std::size_t i = index.bucket_interval[b];
+  // The bucket may be one off by rounding, and holds at most one node: step to the interval
+  // with x[i] <= xq < x[i+1] (or the last interval), as FindInterval.
+  while (i < last && x[i + 1] <= xq) ++i;
+  while (i > 0 && x[i] > xq) --i;
+  return i;
+}
+
 // Interval, stencil and weights for coordinate xq (inside the axis range). The cubic weights
 // are the basis of HermiteEvaluate (monotone_cubic.cc) with the same arithmetic, computed once
 // per axis instead of once per grid line, so that sum_j w[j] * (y0, d0, y1, d1)[j] in that
@@ -64,7 +82,7 @@ struct AxisQuery {
                                           bool last_axis, AxisQuery& q) {
   q.clamped = clamped;
   q.fixed = false;
-  const std::size_t i = index.Find(x, xq);
+  const std::size_t i = FindIndexed(index, x, xq);
   q.interval = i;
   q.first = i;
   q.count = 2;
@@ -334,19 +352,7 @@ GridAxisIndex::GridAxisIndex(const std::vector<double>& x) {
 }
 
 std::size_t GridAxisIndex::Find(const std::vector<double>& x, double xq) const {
-  const std::size_t last = x.size() - 2;  // the last interval
-  const double u = (xq - x[0]) * inv_bucket_width;
-  const std::size_t buckets = bucket_interval.size();
-  // (signed conversion: a single instruction; u >= 0 here)
-  const std::size_t b = u < static_cast<double>(buckets)
-                            ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u))
-                            : buckets - 1;
-  std::size_t i = bucket_interval[b];
-  // The bucket may be one off by rounding, and holds at most one node: step to the interval
-  // with x[i] <= xq < x[i+1] (or the last interval), as FindInterval.
-  while (i < last && x[i + 1] <= xq) ++i;
-  while (i > 0 && x[i] > xq) --i;
-  return i;
+  return FindIndexed(*this, x, xq);
 }
 
 template <int N>
