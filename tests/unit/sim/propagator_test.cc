@@ -438,6 +438,54 @@ TEST(Propagator, RejectsInvalidOptionsAndInputs) {
                  {"event 0 ('nan after 0.7 s') condition is not finite at t = 1 s", "nan"});
 }
 
+// One propagator validates its options once and keeps them: any change of them, however small
+// and after valid runs, is validated again and an invalid one throws naming the field; and the
+// reused-result form gives the returning form's result bit for bit, whatever the result held.
+TEST(Propagator, ReusedObjectRevalidatesChangedOptionsAndResultsAreReset) {
+  FreeFall fall;
+  Propagator propagator;
+  StopConditions stop;
+  stop.t_stop = 2.0;
+  stop.events = {Condition("ground", 0, EventDirection::kFalling)};
+  const PropagatorOptions good;
+  const PropagationResult first = propagator.Propagate(good, fall, 0.0, Vec({10.0, 0.0}), stop);
+  ASSERT_EQ(first.reason, StopReason::kEvent);
+
+  PropagatorOptions bad = good;
+  bad.tableau.c(0) = 1e-3;  // no longer explicit-consistent
+  try {
+    propagator.Propagate(bad, fall, 0.0, Vec({10.0, 0.0}), stop);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("PropagatorOptions.tableau"));
+    EXPECT_THAT(e.what(), HasSubstr("c[0] must be 0"));
+  }
+  bad = good;
+  bad.max_event_iterations = -1;
+  EXPECT_THROW(propagator.Propagate(bad, fall, 0.0, Vec({10.0, 0.0}), stop), std::invalid_argument);
+
+  // A result object that held another propagation's (event) result is reset completely.
+  PropagationResult reused = first;
+  StopConditions no_event;
+  no_event.t_stop = 0.75;
+  no_event.scheduled_times = {0.3};
+  propagator.Propagate(good, fall, 0.0, Vec({10.0, 0.0}), no_event, nullptr, reused);
+  const PropagationResult fresh = propagator.Propagate(good, fall, 0.0, Vec({10.0, 0.0}), no_event);
+  EXPECT_EQ(reused.reason, StopReason::kScheduledTime);
+  EXPECT_EQ(reused.reason, fresh.reason);
+  EXPECT_EQ(reused.event_index, -1);
+  EXPECT_EQ(reused.scheduled_index, fresh.scheduled_index);
+  EXPECT_TRUE(reused.simultaneous_events.empty());
+  EXPECT_EQ(reused.t, fresh.t);
+  EXPECT_EQ(reused.step_start_t, fresh.step_start_t);
+  EXPECT_EQ(reused.last_step, fresh.last_step);
+  EXPECT_EQ(reused.steps, fresh.steps);
+  EXPECT_EQ(reused.derivative_evaluations, fresh.derivative_evaluations);
+  EXPECT_EQ(reused.event_iterations, 0);
+  ExpectBitIdentical(reused.x, fresh.x);
+  ExpectBitIdentical(reused.step_start_x, fresh.step_start_x);
+}
+
 // x' = x^2 from x(0) = 1 blows up at t = 1.
 class BlowUp : public OdeSystem {
  public:
