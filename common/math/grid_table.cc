@@ -34,40 +34,78 @@ struct AxisQuery {
   std::size_t first;     // first stencil node
   std::size_t count;     // stencil nodes: 2, or 2..4 for cubic on an axis other than the last
   bool clamped;          // the coordinate was outside the range (gradient component zero)
-  double t;              // linear: (x - x[i]) / (x[i+1] - x[i])
-  double inv_h;          // linear: 1 / (x[i+1] - x[i])
+  // Cubic: clamped onto the end node `node`, where the Hermite weights are exactly (1, 0, 0, 0)
+  // or (0, 0, 1, 0): the interpolant along the axis is that node's value (its slope does not
+  // enter), so only that node's line is reduced.
+  bool fixed;
+  std::size_t node;
+  double t;      // linear: (x - x[i]) / (x[i+1] - x[i])
+  double inv_h;  // linear: 1 / (x[i+1] - x[i])
   // Cubic: value weights of y[i], d[i], y[i+1], d[i+1] and the weights of the derivative.
   std::array<double, 4> w;
   std::array<double, 4> dw;
   // Cubic, axis other than the last: lengths of the stencil intervals and their inverses.
   std::array<double, kMaxStencil - 1> h;
   std::array<double, kMaxStencil - 1> inv_h_stencil;
+  // Cubic, axis other than the last: grid constants of the slope derivatives at the interval's
+  // two nodes (GridAxisIndex::slope_c0 and slope_c1).
+  std::array<double, 2> slope_c0;
+  std::array<double, 2> slope_c1;
 };
+
+// GridAxisIndex::Find, inlined into the table queries.
+[[gnu::always_inline]] inline std::size_t FindIndexed(const GridAxisIndex& index,
+                                                      const std::vector<double>& x, double xq) {
+  const std::size_t last = x.size() - 2;  // the last interval
+  const double u = (xq - x[0]) * index.inv_bucket_width;
+  const std::size_t buckets = index.bucket_interval.size();
+  // (signed conversion: a single instruction; u >= 0 here)
+  const std::size_t b = u < static_cast<double>(buckets)
+                            ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u))
+                            : buckets - 1;
+  std::size_t i = index.bucket_interval[b];
+  // The bucket may be one off by rounding, and holds at most one node: step to the interval
+  // with x[i] <= xq < x[i+1] (or the last interval), as FindInterval.
+  while (i < last && x[i + 1] <= xq) ++i;
+  while (i > 0 && x[i] > xq) --i;
+  return i;
+}
 
 // Interval, stencil and weights for coordinate xq (inside the axis range). The cubic weights
 // are the basis of HermiteEvaluate (monotone_cubic.cc) with the same arithmetic, computed once
 // per axis instead of once per grid line, so that sum_j w[j] * (y0, d0, y1, d1)[j] in that
-// order is HermiteEvaluate's value bit for bit (and dw its slope).
-void Locate(const std::vector<double>& x, double xq, bool clamped, bool cubic, bool last_axis,
-            AxisQuery& q) {
+// order is HermiteEvaluate's value bit for bit, and on axis 0 dw its slope bit for bit (on the
+// later axes the derivative weights multiply by 1 / h instead of dividing: last-bit
+// differences in gradient components that no whole-line reference defines).
+[[gnu::always_inline]] inline void Locate(const std::vector<double>& x, const GridAxisIndex& index,
+                                          double xq, bool clamped, bool cubic, bool first_axis,
+                                          bool last_axis, AxisQuery& q) {
   q.clamped = clamped;
-  const std::size_t i = FindInterval(x, xq);
+  q.fixed = false;
+  const std::size_t i = FindIndexed(index, x, xq);
   q.interval = i;
   q.first = i;
   q.count = 2;
-  const double h = x[i + 1] - x[i];
+  const double h = index.h[i];
   if (!cubic) {
-    q.inv_h = 1.0 / h;
+    q.inv_h = index.inv_h[i];
     q.t = (xq - x[i]) * q.inv_h;
+    return;
+  }
+  if (clamped) {
+    q.fixed = true;
+    q.node = xq == x.front() ? 0 : x.size() - 1;
     return;
   }
   if (!last_axis) {  // slopes at nodes i and i+1 need their neighbours i-1 and i+2
     q.first = i == 0 ? 0 : i - 1;
     q.count = std::min(i + 2, x.size() - 1) - q.first + 1;
     for (std::size_t s = 0; s + 1 < q.count; ++s) {
-      q.h[s] = x[q.first + s + 1] - x[q.first + s];
-      q.inv_h_stencil[s] = 1.0 / q.h[s];
+      q.h[s] = index.h[q.first + s];
+      q.inv_h_stencil[s] = index.inv_h[q.first + s];
     }
+    q.slope_c0 = {index.slope_c0[i], index.slope_c0[i + 1]};
+    q.slope_c1 = {index.slope_c1[i], index.slope_c1[i + 1]};
   }
   const double t = (xq - x[i]) / h;
   const double t2 = t * t;
@@ -77,8 +115,9 @@ void Locate(const std::vector<double>& x, double xq, bool clamped, bool cubic, b
   const double h01 = -2.0 * t3 + 3.0 * t2;
   const double h11 = t3 - t2;
   q.w = {h00, h10 * h, h01, h11 * h};
-  q.dw = {(6.0 * t2 - 6.0 * t) / h, 3.0 * t2 - 4.0 * t + 1.0, (-6.0 * t2 + 6.0 * t) / h,
-          3.0 * t2 - 2.0 * t};
+  // (-6 t^2 + 6 t) / h is exactly -(6 t^2 - 6 t) / h: one division (none after axis 0).
+  const double dw0 = first_axis ? (6.0 * t2 - 6.0 * t) / h : (6.0 * t2 - 6.0 * t) * index.inv_h[i];
+  q.dw = {dw0, 3.0 * t2 - 4.0 * t + 1.0, -dw0, 3.0 * t2 - 2.0 * t};
 }
 
 // Hermite form with weights w on (y0, d0, y1, d1), summed in HermiteEvaluate's order.
@@ -106,7 +145,8 @@ inline bool NegativeAbove(double v, double g) { return v != 0.0 ? v < 0.0 : g < 
 // End-node slope of MonotoneSlopes (monotone_cubic.cc), same arithmetic term for term for the
 // value, with its derivatives with respect to the data in the gradient components above axis A.
 template <int N, int A>
-void EndSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Dual<N>& d) {
+void EndSlope(double h0, double h1, double inv_sum, const Dual<N>& del0, const Dual<N>& del1,
+              Dual<N>& d) {
   const double lin = ((2.0 * h0 + h1) * del0.v - h0 * del1.v) / (h0 + h1);
   d.v = lin;
   if (std::signbit(d.v) != std::signbit(del0.v)) {
@@ -118,7 +158,7 @@ void EndSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Du
   for (int m = A + 1; m < N; ++m) {
     const double a = del0.g[m];
     const double b = del1.g[m];
-    const double lin_g = ((2.0 * h0 + h1) * a - h0 * b) / (h0 + h1);
+    const double lin_g = ((2.0 * h0 + h1) * a - h0 * b) * inv_sum;  // inv_sum = 1 / (h0 + h1)
     const bool neg_lin = NegativeAbove(lin, lin_g);
     const bool neg0 = NegativeAbove(del0.v, a);
     const bool neg1 = NegativeAbove(del1.v, b);
@@ -137,7 +177,8 @@ void EndSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Du
 // Interior-node slope of MonotoneSlopes (weighted harmonic mean), same arithmetic for the value,
 // with its derivatives. h0, del0 belong to the interval left of the node, h1, del1 to the right.
 template <int N, int A>
-void InteriorSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del1, Dual<N>& d) {
+void InteriorSlope(double h0, double h1, double inv_w_w1, double inv_w_w2, const Dual<N>& del0,
+                   const Dual<N>& del1, Dual<N>& d) {
   const double w1 = 2.0 * h1 + h0;
   const double w2 = h1 + 2.0 * h0;
   const bool zero0 = del0.v == 0.0;
@@ -146,12 +187,15 @@ void InteriorSlope(double h0, double h1, const Dual<N>& del0, const Dual<N>& del
   for (int m = A + 1; m < N; ++m) d.g[m] = 0.0;
   if (!zero0 && !zero1) {
     if (std::signbit(del0.v) != std::signbit(del1.v)) return;  // locally zero
-    d.v = (w1 + w2) / (w1 / del0.v + w2 / del1.v);
-    // d = W / S with S = w1/del0 + w2/del1, so dd/ddel_j = d^2 w_j / (W del_j^2).
-    const double r0 = d.v / del0.v;
-    const double r1 = d.v / del1.v;
-    const double c0 = r0 * r0 * w1 / (w1 + w2);
-    const double c1 = r1 * r1 * w2 / (w1 + w2);
+    const double q0 = w1 / del0.v;
+    const double q1 = w2 / del1.v;
+    d.v = (w1 + w2) / (q0 + q1);
+    // d = W / S with S = q0 + q1, q_j = w_j / del_j, so dd/ddel_j = d^2 w_j / (W del_j^2)
+    // = (d q_j)^2 / (W w_j): no division beyond the value's (1 / (W w_j) depends on the grid).
+    const double dq0 = d.v * q0;
+    const double dq1 = d.v * q1;
+    const double c0 = dq0 * dq0 * inv_w_w1;
+    const double c1 = dq1 * dq1 * inv_w_w2;
     for (int m = A + 1; m < N; ++m) d.g[m] = c0 * del0.g[m] + c1 * del1.g[m];
     return;
   }
@@ -196,11 +240,11 @@ void CubicAlong(const std::vector<double>& x, const AxisQuery& q,
       d[e].v = del[0].v;
       for (int m = A + 1; m < N; ++m) d[e].g[m] = del[0].g[m];
     } else if (k == 0) {
-      EndSlope<N, A>(h[0], h[1], del[0], del[1], d[e]);
+      EndSlope<N, A>(h[0], h[1], q.slope_c0[e], del[0], del[1], d[e]);
     } else if (k == n - 1) {
-      EndSlope<N, A>(h[s - 1], h[s - 2], del[s - 1], del[s - 2], d[e]);
+      EndSlope<N, A>(h[s - 1], h[s - 2], q.slope_c0[e], del[s - 1], del[s - 2], d[e]);
     } else {
-      InteriorSlope<N, A>(h[s - 1], h[s], del[s - 1], del[s], d[e]);
+      InteriorSlope<N, A>(h[s - 1], h[s], q.slope_c0[e], q.slope_c1[e], del[s - 1], del[s], d[e]);
     }
   }
   const Dual<N>& y0 = y[q.interval - q.first];
@@ -217,10 +261,21 @@ void CubicAlong(const std::vector<double>& x, const AxisQuery& q,
 // once by MonotoneSlopes on whole lines (they depend on the data only); along the others the
 // stencil values come from recursing into axis A+1.
 template <int N, int A, bool kCubic>
-void Reduce(const std::array<std::vector<double>, N>& axes, const double* values,
-            const double* slopes, const std::array<std::size_t, N>& strides,
-            const std::array<AxisQuery, N>& q, std::size_t offset, Dual<N>& r) {
+[[gnu::always_inline]] inline void Reduce(const std::array<std::vector<double>, N>& axes,
+                                          const double* values, const double* slopes,
+                                          const std::array<std::size_t, N>& strides,
+                                          const std::array<AxisQuery, N>& q, std::size_t offset,
+                                          Dual<N>& r) {
   const AxisQuery& qa = q[A];
+  if (kCubic && qa.fixed) {
+    if constexpr (A == N - 1) {
+      r.v = values[offset + qa.node];
+    } else {
+      Reduce<N, A + 1, kCubic>(axes, values, slopes, strides, q, offset + qa.node * strides[A], r);
+    }
+    r.g[A] = 0.0;
+    return;
+  }
   if constexpr (A == N - 1) {
     const std::size_t i = offset + qa.interval;
     const double y0 = values[i];
@@ -257,6 +312,49 @@ std::string Num(double v) {
 
 }  // namespace
 
+GridAxisIndex::GridAxisIndex(const std::vector<double>& x) {
+  const std::size_t n = x.size();
+  h.resize(n - 1);
+  inv_h.resize(n - 1);
+  double shortest = x[n - 1] - x[0];
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    h[i] = x[i + 1] - x[i];
+    inv_h[i] = 1.0 / h[i];
+    shortest = std::min(shortest, h[i]);
+  }
+  // Slope-derivative constants per node (see AxisQuery): interior nodes 1 / (W w1) and
+  // 1 / (W w2) of the harmonic mean, with w1 = 2 h_right + h_left, w2 = h_right + 2 h_left,
+  // W = w1 + w2; end nodes 1 / (h0 + h1) of the end-slope formula (in slope_c0).
+  slope_c0.assign(n, 0.0);
+  slope_c1.assign(n, 0.0);
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double w1 = 2.0 * h[k] + h[k - 1];
+    const double w2 = h[k] + 2.0 * h[k - 1];
+    slope_c0[k] = 1.0 / ((w1 + w2) * w1);
+    slope_c1[k] = 1.0 / ((w1 + w2) * w2);
+  }
+  if (n > 2) {
+    slope_c0[0] = 1.0 / (h[0] + h[1]);
+    slope_c0[n - 1] = 1.0 / (h[n - 2] + h[n - 3]);
+  }
+  // Buckets no wider than the shortest interval (so a bucket holds at most one interior node),
+  // at least one per interval and at most kMaxBuckets.
+  constexpr double kMaxBuckets = 1024.0;
+  const double range = x[n - 1] - x[0];
+  const double buckets =
+      std::clamp(std::ceil(range / shortest), static_cast<double>(n - 1), kMaxBuckets);
+  inv_bucket_width = buckets / range;
+  bucket_interval.resize(static_cast<std::size_t>(buckets));
+  for (std::size_t b = 0; b < bucket_interval.size(); ++b) {
+    const double edge = x[0] + static_cast<double>(b) / inv_bucket_width;
+    bucket_interval[b] = static_cast<std::uint32_t>(FindInterval(x, std::min(edge, x[n - 1])));
+  }
+}
+
+std::size_t GridAxisIndex::Find(const std::vector<double>& x, double xq) const {
+  return FindIndexed(*this, x, xq);
+}
+
 template <int N>
 GridTable<N>::GridTable(std::string name, std::array<std::vector<double>, N> axes,
                         std::vector<double> values, GridInterpolation method, OutOfGrid policy,
@@ -286,6 +384,7 @@ GridTable<N>::GridTable(std::string name, std::array<std::vector<double>, N> axe
       }
     }
   }
+  for (std::size_t k = 0; k < N; ++k) index_[k] = GridAxisIndex(axes_[k]);
   std::size_t expected = 1;
   std::string shape;
   for (std::size_t k = 0; k < N; ++k) {
@@ -341,7 +440,7 @@ GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
       xq = std::clamp(xq, x.front(), x.back());
       clamped = true;
     }
-    Locate(x, xq, clamped, cubic, k == N - 1, q[k]);
+    Locate(x, index_[k], xq, clamped, cubic, k == 0, k == N - 1, q[k]);
   }
   Dual<N> r;  // Reduce over axes 0..N-1 sets the value and every gradient component
   if (cubic) {

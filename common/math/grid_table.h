@@ -29,10 +29,34 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace titan::math {
+
+//! What a GridTable derives from one axis at construction for its queries (not part of its
+//! interface): the interval lengths and their inverses, and an index of equal-width buckets over
+//! the axis range for the interval search.
+struct GridAxisIndex {
+  std::vector<double> h;          //!< x[i+1] - x[i] [axis unit]
+  std::vector<double> inv_h;      //!< 1 / h [1 / axis unit]
+  double inv_bucket_width = 0.0;  //!< buckets per axis unit
+  //! Interval of FindInterval (monotone_cubic.h) at each bucket's lower edge.
+  std::vector<std::uint32_t> bucket_interval;
+  //! Per node, constants of the derivatives of the PCHIP node slopes: at an interior node
+  //! 1 / (W w1) and 1 / (W w2) of the weighted harmonic mean (w1 = 2 h_right + h_left,
+  //! w2 = h_right + 2 h_left, W = w1 + w2); at an end node slope_c0 is 1 / (h0 + h1) of the
+  //! end-slope formula. Zero where unused (two-node axes).
+  std::vector<double> slope_c0;
+  std::vector<double> slope_c1;
+
+  //! Builds the index of x (at least 2 strictly increasing finite values).
+  explicit GridAxisIndex(const std::vector<double>& x = {0.0, 1.0});
+  //! FindInterval(x, xq) for xq in [x.front(), x.back()] (x the axis the index was built from):
+  //! a bucket look-up and at most a few steps.
+  std::size_t Find(const std::vector<double>& x, double xq) const;
+};
 
 //! Interpolation scheme of a GridTable.
 enum class GridInterpolation {
@@ -100,6 +124,7 @@ class GridTable {
   OutOfGrid policy_;
   std::array<std::string, N> axis_names_;
   std::array<std::size_t, N> strides_{};  //!< flat-index step per axis [-]
+  std::array<GridAxisIndex, N> index_;    //!< per axis: interval lengths and search index
   //! Cubic only: PCHIP node slopes along the last axis, laid out like values_
   //! [value unit / last-axis unit].
   std::vector<double> slopes_;
