@@ -14,6 +14,28 @@ using mission::EventId;
 using mission::EventTrigger;
 using vehicle::Configuration;
 
+const env::AtmosphereFit& SharedAtmosphere() {
+  static const env::AtmosphereFit fit;
+  return fit;
+}
+
+double HeatingRate(const dynamics::AirData& air) {
+  return 0.5 * air.atmosphere.density * air.airspeed * air.airspeed * air.airspeed;
+}
+
+double MaxQCondition(const Eigen::VectorXd& x, const Eigen::Vector3d& a_I,
+                     const dynamics::AirData& air) {
+  const Eigen::Vector3d w_E = env::EarthAngularVelocity();
+  const Eigen::Vector3d p = x.segment<3>(kPositionIndex);
+  const Eigen::Vector3d v = x.segment<3>(kVelocityIndex);
+  const double hdot = p.normalized().dot(v - w_E.cross(p));
+  Eigen::Vector3d a_air = a_I - w_E.cross(v);
+  a_air -= air.R_IL * air.dwind_dh_L * hdot;
+  const double V = air.airspeed;
+  return 0.5 * air.atmosphere.ddensity_dh * hdot * V * V +
+         air.atmosphere.density * air.v_air_I.dot(a_air);
+}
+
 std::vector<EventSpec> MissionEventSpecs(const mission::Mission& m, double* staging,
                                          double* heating) {
   std::vector<EventSpec> specs;
@@ -157,15 +179,12 @@ void AscentModes::OnEvent(std::string_view name, double t, Eigen::VectorXd& x) {
     first_cycle_ = t;
     RunGuidance(t, x);
   }
-  if (name == "ground_impact" && guidance_failure_.empty()) {
-    guidance_failure_ = "the vehicle fell back to the ground at t = " + std::to_string(t) + " s";
+  if (name == "ground_impact" && failure_.kind == Failure::kNone) {
+    failure_ = {Failure::kGroundImpact, false, t, {}};
   }
   if (name == "stage2_depletion") {
     stage2_burning_ = false;
-    if (guidance_failure_.empty()) {
-      guidance_failure_ = "stage II propellant depleted at t = " + std::to_string(t) +
-                          " s before the guidance cutoff";
-    }
+    if (failure_.kind == Failure::kNone) failure_ = {Failure::kDepleted, false, t, {}};
   }
   if (name == "stage2_shutdown") {
     hold_direction_ = CommandAttitude(t, x).col(0);
@@ -177,6 +196,11 @@ void AscentModes::OnEvent(std::string_view name, double t, Eigen::VectorXd& x) {
 
 std::vector<double> AscentModes::BreakTimes(double t, double t_max) const {
   std::vector<double> times;
+  AppendBreakTimes(t, t_max, times);
+  return times;
+}
+
+void AscentModes::AppendBreakTimes(double t, double t_max, std::vector<double>& times) const {
   for (double b : schedule_breaks_) {
     if (b > t && b <= t_max) times.push_back(b);
   }
@@ -192,7 +216,6 @@ std::vector<double> AscentModes::BreakTimes(double t, double t_max) const {
     const double next = guidance_.NextCycleTime(first_cycle_, t);
     if (next <= t_max) times.push_back(next);
   }
-  return times;
 }
 
 void AscentModes::OnBreakTime(double t, const Eigen::VectorXd& x) {
@@ -255,6 +278,26 @@ double AscentModes::Stage2DepletionMass() const {
   return vehicle_.stage(1).dry_mass + vehicle_.payload().mass + vehicle_.stage(1).residual;
 }
 
+std::string AscentModes::guidance_failure() const {
+  const std::string stage = failure_.stage1 ? "stage I" : "stage II";
+  switch (failure_.kind) {
+    case Failure::kNone:
+      return "";
+    case Failure::kDepleted:
+      return "stage II propellant depleted at t = " + std::to_string(failure_.t) +
+             " s before the guidance cutoff";
+    case Failure::kNoPropellant:
+      return stage + " has no propellant left for guidance at t = " + std::to_string(failure_.t) +
+             " s";
+    case Failure::kNoSolution:
+      return stage + " guidance has no solution at t = " + std::to_string(failure_.t) + " s (" +
+             std::string(gnc::ToString(failure_.status)) + ")";
+    case Failure::kGroundImpact:
+      return "the vehicle fell back to the ground at t = " + std::to_string(failure_.t) + " s";
+  }
+  return "";
+}
+
 void AscentModes::RunGuidance(double t, const Eigen::VectorXd& x) {
   const bool stage1 = steering_ == Steering::kStage1;
   const auto& stage = vehicle_.stage(stage1 ? 0 : 1);
@@ -263,10 +306,7 @@ void AscentModes::RunGuidance(double t, const Eigen::VectorXd& x) {
   const double burnout = stage1 ? stage1_ignition_ + stage.depletion_burn_time()
                                 : t + (x[kMassIndex] - Stage2DepletionMass()) / stage.total_flow();
   if (!(burnout > t)) {
-    if (guidance_failure_.empty()) {
-      guidance_failure_ = std::string(stage1 ? "stage I" : "stage II") +
-                          " has no propellant left for guidance at t = " + std::to_string(t) + " s";
-    }
+    if (failure_.kind == Failure::kNone) failure_ = {Failure::kNoPropellant, stage1, t, {}};
     return;
   }
   const auto r = guidance_.Cycle(stage1 ? stage1_aim_ : stage2_aim_, t,
@@ -275,11 +315,9 @@ void AscentModes::RunGuidance(double t, const Eigen::VectorXd& x) {
   held_ = r.parameters;
   if (!held_.valid) {
     // No parameters to fly yet: the attitude holds; a later converged cycle clears this.
-    guidance_failure_ = std::string(stage1 ? "stage I" : "stage II") +
-                        " guidance has no solution at t = " + std::to_string(t) + " s (" +
-                        std::string(gnc::ToString(r.solve_status)) + ")";
-  } else if (r.action == gnc::CycleAction::kSolved) {
-    guidance_failure_.clear();
+    failure_ = {Failure::kNoSolution, stage1, t, r.solve_status};
+  } else if (r.action == gnc::CycleAction::kSolved && failure_.kind == Failure::kNoSolution) {
+    failure_ = {};
   }
 }
 

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/dynamics/air_data.h"
+#include "common/environment/atmosphere_fit.h"
 #include "common/gnc/ascent_guidance.h"
 #include "common/gnc/open_loop_steering.h"
 #include "common/mission/mission.h"
@@ -28,6 +30,19 @@ inline constexpr int kCommonStateSize = 11;
 
 //! How the attitude command is formed.
 enum class Steering { kOpenLoop, kStage1, kHold, kStage2 };
+
+//! The atmosphere fit the flights use. It depends on no input and costs a good part of a flight
+//! to build, so it is built once, on first use (immutable afterwards; thread-safe start).
+const environment::AtmosphereFit& SharedAtmosphere();
+
+//! Free-molecular heating rate 0.5 rho V^3 [W/m^2] (the fairing-separation criterion).
+double HeatingRate(const dynamics::AirData& air);
+
+//! The max-q condition dq/dt = 0.5 rho' hdot V^2 + rho v_air . a_air at state x (p_I, v_I first)
+//! with the inertial acceleration a_I from the equations of motion (Earth rotation and wind
+//! shear to first order): it falls through zero at the maximum.
+double MaxQCondition(const Eigen::VectorXd& x, const Eigen::Vector3d& a_I,
+                     const dynamics::AirData& air);
 
 //! The mission's events as sequencer specs, plus "liftoff" (thrust exceeds weight, condition
 //! "liftoff") and the terminal safeguards "stage2_depletion" and "ground_impact" (condition
@@ -53,6 +68,8 @@ class AscentModes {
   //! Break times in (t, t_max]: the rate schedule's segment ends, the SRM spline's knots while
   //! the SRMs burn, the next guidance cycle while guidance steers.
   std::vector<double> BreakTimes(double t, double t_max) const;
+  //! The same, appended to `times` (no allocation once it has grown).
+  void AppendBreakTimes(double t, double t_max, std::vector<double>& times) const;
   //! At a break time: the phase time advances and guidance cycles.
   void OnBreakTime(double t, const Eigen::VectorXd& x);
 
@@ -85,7 +102,8 @@ class AscentModes {
   bool in_stage0() const { return configuration_ == vehicle::Configuration::kStage0; }
   double cutoff_mass() const { return cutoff_mass_; }
   //! Why the flight failed (guidance without solution, depletion, ground impact); empty if not.
-  const std::string& guidance_failure() const { return guidance_failure_; }
+  //! The message is built only here.
+  std::string guidance_failure() const;
   const mission::Mission& mission() const { return mission_; }
   const vehicle::Vehicle& vehicle() const { return vehicle_; }
 
@@ -113,7 +131,15 @@ class AscentModes {
   gnc::SteeringParameters held_;
   Eigen::Vector3d hold_direction_ = Eigen::Vector3d::UnitX();
   double cutoff_mass_ = 0.0;
-  std::string guidance_failure_;
+  // Why the flight failed, kept as data (a failing guidance cycle repeats every second; the
+  // message is built once, by guidance_failure()).
+  struct Failure {
+    enum Kind { kNone, kDepleted, kNoPropellant, kNoSolution, kGroundImpact } kind = kNone;
+    bool stage1 = false;
+    double t = 0.0;  // [s]
+    gnc::SolveStatus status = gnc::SolveStatus::kConverged;
+  };
+  Failure failure_;
 };
 
 }  // namespace titan::sim

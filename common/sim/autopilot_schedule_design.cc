@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/environment/atmosphere_fit.h"
+#include "common/sim/ascent_modes.h"
 #include "common/sim/engine_set.h"
 #include "common/util/messages.h"
 
@@ -161,7 +162,7 @@ ChannelPlants LinearisedPlant(const vehicle::Vehicle& vehicle, const FlightSampl
                               bool stage2) {
   const auto& model = vehicle.model(configuration);
   const auto mp = model.mass_properties.Evaluate(sample.mass);
-  const environment::AtmosphereFit atmosphere;
+  const environment::AtmosphereFit& atmosphere = SharedAtmosphere();
   const auto air = atmosphere.Evaluate(std::max(sample.altitude, 0.0));
   const EngineSet set = ActiveEngines(vehicle, srm, srm_time, stage1, stage2, air.pressure);
   // Control moment per rad of command about each axis (the mixing of engine_set.h).

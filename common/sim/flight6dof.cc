@@ -37,11 +37,6 @@ constexpr double kLoadReliefRamp = 5.0;
 // saturating the TVC into a limit cycle, and the attitude-error integral holds meanwhile.
 constexpr double kMaxAttitudeError = 5.0 * std::numbers::pi / 180.0;  // [rad]
 
-// Free-molecular heating rate 0.5 rho V^3 [W/m^2] (the fairing-separation criterion).
-double HeatingRate(const dynamics::AirData& air) {
-  return 0.5 * air.atmosphere.density * air.airspeed * air.airspeed * air.airspeed;
-}
-
 gnc::AutopilotPhase PhaseOf(const AscentModes& modes) {
   using gnc::AutopilotPhase;
   if (modes.srm_burning()) {
@@ -82,7 +77,13 @@ class Flight6Dof final : public HybridSystem {
 
   int size() const override { return kStateSize; }
 
+  // The first stage of a step reuses the evaluation made at the previous step's end (by the
+  // conditions and the observer, in the same mode; invalidated at every mode change).
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+    if (t == cache_t_ && x == cache_x_) {
+      xdot = cache_.xdot;
+      return;
+    }
     xdot = Evaluate(t, x).xdot;
   }
 
@@ -98,15 +99,7 @@ class Flight6Dof final : public HybridSystem {
     if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
     if (name == "heating") return HeatingRate(e.air) - heating_threshold_;
     if (name == "ground") return e.air.position.height + 10.0;
-    // max_q: dq/dt = 0.5 rho' hdot V^2 + rho v_air . a_air (see flight3dof.cc).
-    const Eigen::Vector3d w_E = env::EarthAngularVelocity();
-    const Eigen::Vector3d up = x.head<3>().normalized();
-    const double hdot = up.dot(x.segment<3>(3) - w_E.cross(x.head<3>()));
-    Eigen::Vector3d a_air = e.xdot.segment<3>(3) - w_E.cross(x.segment<3>(3));
-    a_air -= e.air.R_IL * e.air.dwind_dh_L * hdot;
-    const double V = e.air.airspeed;
-    return 0.5 * e.air.atmosphere.ddensity_dh * hdot * V * V +
-           e.air.atmosphere.density * e.air.v_air_I.dot(a_air);
+    return MaxQCondition(x, e.xdot.segment<3>(3), e.air);
   }
 
   void OnEvent(std::string_view name, double t, Eigen::VectorXd& x) override {
@@ -123,7 +116,13 @@ class Flight6Dof final : public HybridSystem {
   }
 
   std::vector<double> BreakTimes(double t, double t_max) const override {
-    std::vector<double> times = modes_.BreakTimes(t, t_max);
+    std::vector<double> times;
+    AppendBreakTimes(t, t_max, times);
+    return times;
+  }
+
+  void AppendBreakTimes(double t, double t_max, std::vector<double>& times) const override {
+    modes_.AppendBreakTimes(t, t_max, times);
     // The gains are piecewise linear: steps land on their break points (and on the load-relief
     // ramp's corners), so that no step straddles a kink.
     for (double b : autopilot_breaks_) {
@@ -133,7 +132,6 @@ class Flight6Dof final : public HybridSystem {
                      load_relief_end_ - kLoadReliefRamp, load_relief_end_}) {
       if (b > t && b <= t_max) times.push_back(b);
     }
-    return times;
   }
 
   void OnBreakTime(double t, Eigen::VectorXd& x) override {
@@ -339,7 +337,7 @@ class Flight6Dof final : public HybridSystem {
   double quaternion_gain_;
   const gnc::AutopilotSchedule& autopilot_;
   std::vector<double> autopilot_breaks_;
-  env::AtmosphereFit atmosphere_;
+  const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
   double load_relief_start_;
   double load_relief_end_;
   double staging_threshold_ = 0.0;
@@ -408,7 +406,7 @@ FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindPro
   result.steps = run.steps;
   result.derivative_evaluations = run.derivative_evaluations;
   result.poi = flight.Sample(run.t, run.x);
-  const auto& failure = flight.modes().guidance_failure();
+  const std::string failure = flight.modes().guidance_failure();
   result.completed = run.terminated && failure.empty();
   if (!run.terminated) {
     result.message =
