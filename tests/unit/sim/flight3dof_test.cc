@@ -235,6 +235,21 @@ TEST(Flight3Dof, RejectsAQuaternionGainOutsideTheStepsStabilityRegion) {
   EXPECT_DOUBLE_EQ(EffectiveQuaternionGain(options), 1.0);
 }
 
+// Controls far from any sensible trajectory: a pitch-over of 5 deg/s turns the vehicle past the
+// horizontal within 20 s and it falls back. The flight ends at the ground with that message
+// (and not in the atmosphere's or a table's range error further down).
+TEST(Flight3Dof, AFlightThatFallsBackEndsAtTheGroundWithAClearMessage) {
+  const auto wind = Wind("calm");
+  for (auto* fly : {&Fly3Dof}) {
+    FlightOptions options;
+    options.steering = Titan4().stage0_steering();
+    for (auto& s : options.steering->segments) s.pitch_rate = -5.0 * kDeg;
+    const auto r = (*fly)(Titan4(), &wind, options, false);
+    EXPECT_FALSE(r.completed);
+    EXPECT_THAT(r.message, testing::HasSubstr("fell back to the ground at t ="));
+  }
+}
+
 TEST(Flight3Dof, RejectsInvalidIntegratorOptions) {
   const auto calm = Wind("calm");
   FlightOptions options;

@@ -253,6 +253,15 @@ TEST(Flight6Dof, EveryDesignPointMeetsTheSpec) {
   EXPECT_TRUE(design.schedule.table(gnc::AutopilotPhase::kCoast).empty());
 }
 
+TEST(Flight6Dof, AFlightThatFallsBackEndsAtTheGroundWithAClearMessage) {
+  FlightOptions options;
+  options.steering = Titan4().stage0_steering();
+  for (auto& s : options.steering->segments) s.pitch_rate = -5.0 * kDeg;
+  const auto r = Fly("calm", options);
+  EXPECT_FALSE(r.completed);
+  EXPECT_THAT(r.message, testing::HasSubstr("fell back to the ground at t ="));
+}
+
 TEST(Flight6Dof, RejectsInvalidOptionsAndAnEmptySchedule) {
   const auto calm = Wind("calm");
   FlightOptions options;
