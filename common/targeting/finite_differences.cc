@@ -1,9 +1,11 @@
 #include "common/targeting/finite_differences.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -199,14 +201,19 @@ FiniteDifferenceResult FiniteDifferenceJacobian(const Problem& problem, const Ei
                     &status[static_cast<std::size_t>(j)]);
     }
   };
-  if (workers == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(workers));
-    for (int k = 0; k < workers; ++k) pool.emplace_back(work, k);
-    for (std::thread& t : pool) t.join();
+  // Workers 1..workers-1 on their own threads, worker 0 (and any that could not be started)
+  // on the calling thread; which thread runs a worker does not change its columns.
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(workers));
+  int started = 1;
+  try {
+    for (; started < workers; ++started) pool.emplace_back(work, started);
+  } catch (const std::system_error&) {
+    // fewer threads: the remaining workers run below
   }
+  work(0);
+  for (int k = started; k < workers; ++k) work(k);
+  for (std::thread& t : pool) t.join();
   for (const ColumnStatus& s : status) {
     result.evaluations += s.evaluations;
     if (!s.ok && result.ok) {

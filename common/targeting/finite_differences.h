@@ -19,8 +19,9 @@
 // (eps_f 1e-12); 1e-6 keeps it O(h^2)-accurate to ~1e-10 relative on smooth problems. The
 // sweep on an analytic problem is in tests/unit/targeting/finite_differences_test.cc.
 //
-// Parallelism: `threads` workers (std::thread; the calling thread alone when 1), worker k
-// takes the columns j with j % workers == k and writes only those columns' results. Each
+// Parallelism: min(threads, n) workers, worker 0 on the calling thread and the others on
+// std::threads started per call (threads = 1 starts none). Worker k takes the columns j with
+// j % workers == k and writes only those columns' results; nothing else is shared. Each
 // column's points and arithmetic do not depend on which worker computes it, so the result is
 // bit-identical for every thread count (given a deterministic Problem::Evaluate).
 

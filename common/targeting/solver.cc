@@ -1,12 +1,15 @@
 #include "common/targeting/solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <map>
 #include <nlopt.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "common/targeting/scaling.h"
 
@@ -549,6 +552,20 @@ std::string SolverSummary::BriefReport() const {
   s << TerminationName(termination) << ": objective " << at_x.objective << ", max violation "
     << max_violation << (feasible ? " (feasible)" : " (infeasible)") << ", " << iterations
     << " iterations, " << evaluations << " evaluations; " << termination_message;
+  return s.str();
+}
+
+std::string SolverSummary::FullReport() const {
+  std::ostringstream s;
+  s.precision(10);
+  s << BriefReport() << "\n";
+  s << "condition number of the constraint Jacobian at the seed: " << condition_before << " raw, "
+    << condition_after << " scaled; objective weight " << objective_weight << "\n";
+  s << "iteration  objective  max_violation  step_norm  evaluations  elapsed_s\n";
+  for (const IterationReport& r : history) {
+    s << r.iteration << "  " << r.objective << "  " << r.max_violation << "  " << r.step_norm
+      << "  " << r.evaluations << "  " << r.elapsed_s << "\n";
+  }
   return s.str();
 }
 

@@ -115,6 +115,8 @@ struct SolverSummary {
 
   //! One line: termination, objective, violation, iterations, evaluations.
   std::string BriefReport() const;
+  //! BriefReport, the condition numbers and weights, and one line per iteration.
+  std::string FullReport() const;
 };
 
 //! Name of a termination ("CONVERGED", "MAX_ITERATIONS", ...).

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -83,6 +84,23 @@ TEST(Solve, Hs071WithForwardCentralAndAnalyticGradients) {
   }
 }
 
+// The whole solve is deterministic in the thread count: the same iterates bit for bit.
+TEST(Solve, ParallelGradientsGiveTheSameSolveBitForBit) {
+  Hs071 p1;
+  Hs071 p3;
+  SolverOptions o;
+  o.gradients.threads = 1;
+  const SolverSummary s1 = Solve(p1, Hs071::Seed(), o);
+  o.gradients.threads = 3;
+  const SolverSummary s3 = Solve(p3, Hs071::Seed(), o);
+  EXPECT_EQ(s1.evaluations, s3.evaluations);
+  ASSERT_EQ(s1.history.size(), s3.history.size());
+  for (std::size_t k = 0; k < s1.history.size(); ++k) {
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(s1.history[k].x(j), s3.history[k].x(j)) << k << " " << j;
+  }
+  for (int j = 0; j < 4; ++j) EXPECT_EQ(s1.x(j), s3.x(j));
+}
+
 TEST(Solve, Hs071WithTheAugmentedLagrangian) {
   Hs071 p;
   SolverOptions o;
@@ -156,6 +174,10 @@ TEST(Solve, MaximisesAMarginWithAnOrbitEqualityAndALoadLimit) {
   EXPECT_NEAR((s.x - Eigen::Vector3d(1.8, 2.4, 4.0)).cwiseAbs().maxCoeff(), 0.0, 1e-6);
   EXPECT_NEAR(s.at_x.objective, test_problems::Margin::kOptimum, 1e-5);
   EXPECT_GT(s.at_x.objective, s.history.front().objective);  // maximised, not minimised
+  const std::string full = s.FullReport();
+  std::cout << full;
+  EXPECT_EQ(std::count(full.begin(), full.end(), '\n'),
+            static_cast<std::ptrdiff_t>(s.history.size()) + 3);
   ExpectConsistent(p, s);
 }
 
