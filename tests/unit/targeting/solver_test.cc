@@ -75,7 +75,8 @@ TEST(Solve, Hs071WithForwardCentralAndAnalyticGradients) {
     o.use_problem_gradients = c.analytic;
     const SolverSummary s = Solve(p, Hs071::Seed(), o);
     std::cout << "HS071 " << c.name << ": " << s.BriefReport() << " cond " << s.condition_before
-              << " -> " << s.condition_after << "\n";
+              << " -> " << s.condition_after << "; |x - x*| "
+              << (s.x - Hs071::Optimum()).cwiseAbs().maxCoeff() << "\n";
     EXPECT_EQ(s.termination, SolverSummary::kConverged) << c.name << " " << s.BriefReport();
     EXPECT_TRUE(s.feasible);
     EXPECT_NEAR((s.x - Hs071::Optimum()).cwiseAbs().maxCoeff(), 0.0, 1e-6) << c.name;
