@@ -56,8 +56,9 @@ void ExpectConsistent(const AnalyticProblem& p, const SolverSummary& s) {
   EXPECT_EQ(at_x.objective, s.at_x.objective);
 }
 
-// HS071 with every gradient source. Tolerance on x: 1e-6 (the published optimum has 9 digits;
-// SLSQP with ftol_rel 1e-10 reaches it to ~1e-8); on f: 1e-6 relative.
+// HS071 with every gradient source. Tolerance on x: 1e-7 (the published x* has 8 decimals,
+// +-5e-9; measured 1.3e-8 forward, 6.6e-9 central, 7.3e-9 analytic); on f: 1e-6 relative (the
+// published f* has 9 digits).
 TEST(Solve, Hs071WithForwardCentralAndAnalyticGradients) {
   struct Case {
     const char* name;
@@ -79,7 +80,7 @@ TEST(Solve, Hs071WithForwardCentralAndAnalyticGradients) {
               << (s.x - Hs071::Optimum()).cwiseAbs().maxCoeff() << "\n";
     EXPECT_EQ(s.termination, SolverSummary::kConverged) << c.name << " " << s.BriefReport();
     EXPECT_TRUE(s.feasible);
-    EXPECT_NEAR((s.x - Hs071::Optimum()).cwiseAbs().maxCoeff(), 0.0, 1e-6) << c.name;
+    EXPECT_NEAR((s.x - Hs071::Optimum()).cwiseAbs().maxCoeff(), 0.0, 1e-7) << c.name;
     EXPECT_NEAR(-s.at_x.objective, Hs071::kOptimum, 1e-6 * Hs071::kOptimum) << c.name;
     ExpectConsistent(p, s);
   }
