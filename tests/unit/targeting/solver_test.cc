@@ -186,8 +186,8 @@ TEST(Solve, MaximisesAMarginWithAnOrbitEqualityAndALoadLimit) {
 // HS071 in other units: x1, x2 in units of 1e-3 and x3, x4 in units of 1e4 (k), the product
 // constraint in units of 1e6 (g). With the problem's scales and the row scaling the solver sees
 // the same problem as HS071 and converges as there (condition number 2.7e6 -> 1.5); with scales
-// 1 and no row scaling SLSQP's first line search fails (ROUNDOFF_LIMITED at an infeasible
-// point).
+// 1 and no row scaling SLSQP's first subproblem fails (ROUNDOFF_LIMITED, no step taken, at the
+// infeasible seed).
 TEST(Solve, BadlyScaledHs071ConvergesOnlyWithScaling) {
   const Hs071 inner;
   const Eigen::Vector4d k(1e-3, 1e-3, 1e4, 1e4);
