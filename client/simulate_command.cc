@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "client/flight_report.h"
 #include "client/top_commands.h"
 #include "common/environment/wgs84.h"
-#include "common/math/orbital_elements.h"
 #include "common/mission/mission.h"
 #include "common/mission/wind_file.h"
 #include "common/sim/flight3dof.h"
@@ -26,20 +26,6 @@ namespace titan::client {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kNmi = 1852.0;
-constexpr double kLb = 0.45359237;
-constexpr double kPsf = 47.880258980335843;
-
-struct Poi {
-  double perigee_nmi, apogee_nmi, inclination_deg, raan_deg, arg_perigee_deg;
-};
-
-Poi PoiOf(const sim::FlightSample& s) {
-  const auto el = math::OrbitalElementsFromState(s.p_I, s.v_I);
-  return {el.perigee_altitude / kNmi, el.apogee_altitude / kNmi, el.inclination * kDeg,
-          el.longitude_of_ascending_node * kDeg, el.argument_of_perigee * kDeg};
-}
-
 }  // namespace
 
 int RunSimulate(int argc, const char* const* argv) {
@@ -96,7 +82,6 @@ int RunSimulate(int argc, const char* const* argv) {
   const bool keep = !history_file.empty();
   const auto r = model == "6dof" ? sim::Fly6Dof(mission, &wind, options, keep)
                                  : sim::Fly3Dof(mission, &wind, options, keep);
-  const Poi poi = PoiOf(r.poi);
   if (!history_file.empty()) {
     std::ofstream out(history_file);
     if (!out) throw std::invalid_argument("option --history: cannot write '" + history_file + "'");
@@ -131,58 +116,13 @@ int RunSimulate(int argc, const char* const* argv) {
     }
   }
   if (cl.Has("json")) {
-    util::Json j = util::Json::Object();
-    j["status"] = r.completed ? "SIMULATED" : "FAILED";
-    j["message"] = r.message;
-    j["model"] = model;
-    util::Json events = util::Json::Array();
-    for (const auto& e : r.events) {
-      util::Json ej = util::Json::Object();
-      ej["name"] = e.name;
-      ej["time_s"] = e.t;
-      events.push_back(std::move(ej));
-    }
-    j["events"] = std::move(events);
-    util::Json pj = util::Json::Object();
-    pj["time_s"] = r.poi.t;
-    pj["perigee_alt_nmi"] = poi.perigee_nmi;
-    pj["apogee_alt_nmi"] = poi.apogee_nmi;
-    pj["inclination_deg"] = poi.inclination_deg;
-    pj["raan_deg"] = poi.raan_deg;
-    pj["arg_perigee_deg"] = poi.arg_perigee_deg;
-    j["poi"] = std::move(pj);
-    j["margin_lb"] = r.margin / kLb;
-    j["max_q_psf"] = r.max_dynamic_pressure / kPsf;
-    j["max_qalpha_psf_deg"] = r.max_q_alpha / kPsf * kDeg;
-    j["max_qbeta_psf_deg"] = r.max_q_beta / kPsf * kDeg;
-    if (model == "6dof") {
-      j["max_alpha_deg"] = r.max_alpha * kDeg;
-      j["max_beta_deg"] = r.max_beta * kDeg;
-      j["max_deflection_deg"] = r.max_deflection * kDeg;
-      j["max_attitude_error_deg"] = r.max_attitude_error * kDeg;
-      j["max_quaternion_norm_error"] = r.max_quaternion_norm_error;
-    }
-    j["steps"] = static_cast<double>(r.steps);
-    j["derivative_evaluations"] = static_cast<double>(r.derivative_evaluations);
-    std::cout << j.Dump() << "\n";
+    std::cout << FlightJson(r, model).Dump() << "\n";
     return r.completed ? 0 : 1;
   }
   std::printf("Mission %s, wind %s, %s, %s at %.3g s\n\n", mission.name().c_str(),
               wind_file.c_str(), model.c_str(), integrator.c_str(),
               options.integrator.nominal_step);
-  std::printf("%-26s %10s\n", "event", "time_s");
-  for (const auto& e : r.events) std::printf("%-26s %10.3f\n", e.name.c_str(), e.t);
-  std::printf(
-      "\nInjection (t = %.3f s): perigee %.3f nmi, apogee %.3f nmi, inclination %.3f deg,\n"
-      "  node %.3f deg, argument of perigee %.3f deg\n",
-      r.poi.t, poi.perigee_nmi, poi.apogee_nmi, poi.inclination_deg, poi.raan_deg,
-      poi.arg_perigee_deg);
-  std::printf(
-      "Stage II propellant margin %.1f lb; max q %.1f psf; max |q alpha| %.0f psf deg; "
-      "max |q beta| %.0f psf deg\n",
-      r.margin / kLb, r.max_dynamic_pressure / kPsf, r.max_q_alpha / kPsf * kDeg,
-      r.max_q_beta / kPsf * kDeg);
-  std::printf("%lld steps, %lld derivative evaluations\n", r.steps, r.derivative_evaluations);
+  PrintFlightReport(r);
   if (!r.completed) {
     std::fprintf(stderr, "titan-top simulate: the flight failed: %s\n", r.message.c_str());
     return 1;

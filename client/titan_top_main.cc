@@ -27,9 +27,12 @@ constexpr const char* kUsage =
     "               6-DOF by default, --model 3dof for the point-mass flight.\n"
     "  autopilot    Design the autopilot's gain schedule along the calm flight and print\n"
     "               every design point: plants, gains, poles and stability margins.\n"
+    "  optimize     Maximise the stage II propellant margin over the mission's targeting\n"
+    "               controls subject to its constraints (SQP, finite differences in parallel).\n"
     "\n"
     "Run 'titan-top COMMAND --help' for a command's options.\n"
-    "Exit codes: 0 success, 1 the job failed (e.g. a flight that did not reach orbit),\n"
+    "Exit codes: 0 success, 1 the job failed (a flight that did not reach orbit, an\n"
+    "optimisation that did not converge to a feasible point),\n"
     "2 bad arguments or input files.\n";
 
 }  // namespace
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     if (command == "atmosphere") return titan::client::RunAtmosphere(argc, argv);
     if (command == "simulate") return titan::client::RunSimulate(argc, argv);
     if (command == "autopilot") return titan::client::RunAutopilot(argc, argv);
+    if (command == "optimize") return titan::client::RunOptimize(argc, argv);
     std::cerr << "titan-top: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const std::invalid_argument& e) {

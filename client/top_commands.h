@@ -10,5 +10,6 @@ int RunFitReport(int argc, const char* const* argv);
 int RunAtmosphere(int argc, const char* const* argv);
 int RunSimulate(int argc, const char* const* argv);
 int RunAutopilot(int argc, const char* const* argv);
+int RunOptimize(int argc, const char* const* argv);
 
 }  // namespace titan::client

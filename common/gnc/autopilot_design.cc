@@ -28,7 +28,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // asymptotes.
 constexpr double kLogMinFrequency = -5.0;
 constexpr double kLogMaxFrequency = 5.0;
-constexpr int kPointsPerDecade = 400;
+constexpr int kPointsPerDecade = 100;
 // Bisection steps on log10(w) refining a crossing: 60 halvings of a grid cell reach the
 // rounding of log10(w).
 constexpr int kBisectionSteps = 60;

@@ -145,7 +145,7 @@ Eigen::VectorXcd ClosedLoopPoles(const AxisPlant& plant, const AxisGains& gains)
 std::complex<double> LoopTransfer(const AxisPlant& plant, const AxisGains& gains,
                                   std::complex<double> s);
 
-//! Margins from a frequency sweep of L(jw) (log grid 1e-5..1e5 rad/s, 400 points a decade,
+//! Margins from a frequency sweep of L(jw) (log grid 1e-5..1e5 rad/s, 100 points a decade,
 //! crossings refined by bisection) and the Nyquist count. Throws std::invalid_argument for an
 //! invalid plant or gains.
 AxisMargins ComputeMargins(const AxisPlant& plant, const AxisGains& gains);

@@ -81,12 +81,12 @@ struct FlightEvent {
 };
 
 struct FlightResult {
-  bool completed = false;             //!< reached upper-stage separation
-  std::string message;                //!< why not, when not completed
-  std::vector<FlightEvent> events;    //!< in the order they fired
-  FlightSample poi;                   //!< at upper_stage_separation (or the last state)
-  double cutoff_mass = 0.0;           //!< [kg] gross mass at stage II shutdown
-  double margin = 0.0;                //!< [kg] stage II propellant margin
+  bool completed = false;           //!< reached upper-stage separation
+  std::string message;              //!< why not, when not completed
+  std::vector<FlightEvent> events;  //!< in the order they fired
+  FlightSample poi;                 //!< at upper_stage_separation (or the last state)
+  double cutoff_mass = 0.0;  //!< [kg] gross mass at stage II shutdown (where it ended, if none)
+  double margin = 0.0;       //!< [kg] stage II propellant margin
   double max_dynamic_pressure = 0.0;  //!< [Pa] over stage 0 (step ends and events)
   double max_q_alpha = 0.0;           //!< [Pa rad] |q alpha| max over load relief
   double max_q_beta = 0.0;            //!< [Pa rad] |q beta| max over load relief

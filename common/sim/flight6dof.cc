@@ -413,7 +413,11 @@ FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindPro
         "the flight did not reach upper-stage separation by t = " + std::to_string(run.t) + " s";
   }
   if (!failure.empty()) result.message = failure;
-  result.cutoff_mass = flight.modes().cutoff_mass();
+  // Without a guidance cutoff (a flight that starved or lost its guidance) the mass where it
+  // ended stands for the cutoff mass: the margin is then at most minus the reserve, not minus
+  // the whole burnout mass.
+  result.cutoff_mass =
+      flight.modes().cutoff_mass() > 0.0 ? flight.modes().cutoff_mass() : run.x[kMassIndex];
   result.margin = mission.propellant_margin().Margin(result.cutoff_mass);
   return result;
 }

@@ -145,11 +145,18 @@ Evaluation TrajectoryProblem::Evaluate(const Eigen::VectorXd& x) const {
   Evaluation out;
   try {
     const sim::FlightResult flight = Fly(x);
-    if (!flight.completed) {
+    // A flight that reached stage II but not its cutoff (short of propellant, guidance without
+    // a solution) still has an end state: its constraints (the orbit missed) and margin (at
+    // most minus the reserve) tell the optimiser where it went, so a line search can step
+    // back. A flight that ended earlier cannot be measured.
+    bool staged = false;
+    for (const auto& e : flight.events) staged = staged || e.name == "stage2_guidance_start";
+    if (!flight.completed && !staged) {
       out.ok = false;
       out.message = flight.message;
       return out;
     }
+    out.message = flight.message;
     out.objective = flight.margin;
     out.constraints = ConstraintValues(spec_, mission_, flight);
   } catch (const std::exception& e) {

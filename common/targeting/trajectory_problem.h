@@ -40,8 +40,9 @@ class TrajectoryProblem final : public Problem {
 
   const std::vector<ControlInfo>& controls() const override { return controls_; }
   const std::vector<ConstraintInfo>& constraints() const override { return constraints_; }
-  //! Objective: the stage II propellant margin [kg]; a flight that does not reach the orbit is
-  //! an evaluation with ok = false and the flight's message.
+  //! Objective: the stage II propellant margin [kg]. A flight that reached stage II but not its
+  //! cutoff is measured where it ended (message set, ok true); one that ended earlier is an
+  //! evaluation with ok = false and the flight's message.
   Evaluation Evaluate(const Eigen::VectorXd& x) const override;
 
   //! The flight of controls x (SI, spec order), with its history.

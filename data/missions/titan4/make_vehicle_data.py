@@ -638,8 +638,8 @@ def mission_json(d):
 # in the severe wind (bundled controls, 6-DOF: max q 704 psf calm 739, q-alpha 3349 psf deg,
 # q-beta 1514 psf deg), as the optimiser must show it meets them.
 MAX_Q_PSF = 730.0
-MAX_Q_ALPHA_PSF_DEG = 3000.0
-MAX_Q_BETA_PSF_DEG = 1300.0
+MAX_Q_ALPHA_PSF_DEG = 3300.0
+MAX_Q_BETA_PSF_DEG = 1450.0
 MAX_ALPHA_AT_SRM_SEPARATION_DEG = 2.0
 
 

@@ -1,0 +1,229 @@
+// titan-top optimize: maximises the stage II propellant margin of a mission over its targeting
+// controls subject to its constraints (the mission file's "targeting" section), with SQP and
+// finite-difference partials in parallel; a progress line per iteration on stderr, a final
+// report (controls, constraints, events, POI, margin), or one JSON object with --json.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "client/flight_report.h"
+#include "client/top_commands.h"
+#include "common/mission/mission.h"
+#include "common/mission/wind_file.h"
+#include "common/sim/flight6dof.h"
+#include "common/targeting/solver.h"
+#include "common/targeting/trajectory_problem.h"
+#include "common/util/command_line.h"
+#include "common/util/data_paths.h"
+#include "common/util/json.h"
+
+namespace titan::client {
+
+namespace {
+
+constexpr double kLb = 0.45359237;
+
+// Seeds file {"controls": {name: value}} in each control's own unit (the mission file's).
+Eigen::VectorXd ReadSeeds(const std::string& path, const targeting::TargetingSpec& spec,
+                          Eigen::VectorXd x) {
+  const util::Json doc = util::Json::ReadFile(path);
+  const util::Json* controls = doc.is_object() ? doc.Find("controls") : nullptr;
+  if (controls == nullptr || !controls->is_object()) {
+    throw std::invalid_argument(path + ": expected {\"controls\": {name: value}}");
+  }
+  for (std::size_t k = 0; k < controls->size(); ++k) {
+    const std::string& name = controls->key(k);
+    const util::Json& v = controls->value(k);
+    std::size_t index = spec.controls.size();
+    for (std::size_t i = 0; i < spec.controls.size(); ++i) {
+      if (spec.controls[i].name == name) index = i;
+    }
+    if (index == spec.controls.size()) {
+      throw std::invalid_argument(path + ": controls." + name + ": unknown control");
+    }
+    if (!v.is_number() || !std::isfinite(v.AsNumber())) {
+      throw std::invalid_argument(path + ": controls." + name + ": must be a finite number");
+    }
+    const auto& d = spec.controls[index];
+    const double si = v.AsNumber() * d.unit_factor;
+    if (si < d.lower || si > d.upper) {
+      throw std::invalid_argument(
+          path + ": controls." + name + ": " + std::to_string(v.AsNumber()) + " " + d.unit +
+          " is outside the bounds [" + std::to_string(d.lower / d.unit_factor) + ", " +
+          std::to_string(d.upper / d.unit_factor) + "]");
+    }
+    x[static_cast<Eigen::Index>(index)] = si;
+  }
+  return x;
+}
+
+}  // namespace
+
+int RunOptimize(int argc, const char* const* argv) {
+  const util::CommandLine cl(
+      argc, argv, 2,
+      {{"mission", true, "mission directory (default: <data>/missions/titan4)", "DIR"},
+       {"wind", true, "wind file, CSV or TEXT:LIST sounding (default: <data>/winds/calm.csv)",
+        "FILE"},
+       {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
+       {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
+       {"seeds", true, "JSON file {\"controls\": {name: value}} (default: the mission's)", "FILE"},
+       {"gradients", true, "central or forward finite differences (default: central)", "NAME"},
+       {"threads", true, "trajectory evaluations in parallel (default: 2)", "N"},
+       {"max-iterations", true, "iteration limit (default: 50)", "N"},
+       {"fd-step", true,
+        "finite-difference step as a fraction of each control's scale (default: "
+        "1e-4)",
+        "F"},
+       {"json", false, "print one JSON object instead of the report", ""},
+       {"help", false, "show this help", ""}});
+  if (cl.Has("help")) {
+    std::cout << "Usage: titan-top optimize [OPTIONS]\n\n" << cl.OptionsHelp();
+    return 0;
+  }
+  if (!cl.positional().empty()) {
+    throw std::invalid_argument("unexpected argument '" + cl.positional().front() + "'");
+  }
+  const std::string model_name = cl.GetString("model", "6dof");
+  if (model_name != "3dof" && model_name != "6dof") {
+    throw std::invalid_argument("option --model: '" + model_name + "' is not 6dof or 3dof");
+  }
+  const auto model =
+      model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof;
+  targeting::SolverOptions options;
+  const std::string gradients = cl.GetString("gradients", "central");
+  if (gradients == "central") {
+    options.gradients.scheme = targeting::FiniteDifferenceOptions::kCentral;
+  } else if (gradients == "forward") {
+    options.gradients.scheme = targeting::FiniteDifferenceOptions::kForward;
+  } else {
+    throw std::invalid_argument("option --gradients: '" + gradients +
+                                "' is not central or forward (nave arrives with the variational "
+                                "equations)");
+  }
+  options.gradients.threads = static_cast<int>(cl.GetInt("threads", 2));
+  // Trajectory steps of 1e-4 of each control's scale: the flight's noise (guidance solve and
+  // event tolerances) sits near 1e-9 of the margin, so smaller steps amplify it into the
+  // differences; at 1e-4 the truncation error of central differences stays below 1e-6 relative
+  // (the smoothness check in tests/unit/sim/flight6dof_smoothness_test.cc).
+  options.gradients.relative_step = cl.GetDouble("fd-step", 1e-4);
+  if (!(options.gradients.relative_step > 0.0) || options.gradients.relative_step > 0.1) {
+    throw std::invalid_argument("option --fd-step: must be in (0, 0.1]");
+  }
+  if (options.gradients.threads < 1 || options.gradients.threads > 64) {
+    throw std::invalid_argument("option --threads: must be in 1..64");
+  }
+  options.max_iterations = static_cast<int>(cl.GetInt("max-iterations", 50));
+  if (options.max_iterations < 0) throw std::invalid_argument("option --max-iterations: >= 0");
+
+  std::string data;
+  auto data_dir = [&]() {
+    if (data.empty()) data = util::ResolveDataDir(cl.GetString("data", ""), TITAN_DATA_DIR);
+    return data;
+  };
+  const std::string mission_dir =
+      cl.Has("mission") ? cl.GetString("mission", "") : data_dir() + "/missions/titan4";
+  const std::string wind_file =
+      cl.Has("wind") ? cl.GetString("wind", "") : data_dir() + "/winds/calm.csv";
+  const auto mission = mission::LoadMission(mission_dir);
+  const auto wind = mission::ReadWindFile(wind_file);
+  const auto spec = targeting::LoadTargetingSpec(mission);
+  const targeting::TrajectoryProblem problem(mission, spec, &wind, model);
+  Eigen::VectorXd seed = problem.Seed();
+  if (cl.Has("seeds")) seed = ReadSeeds(cl.GetString("seeds", ""), spec, seed);
+
+  const auto start = std::chrono::steady_clock::now();
+  options.clock_s = [start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  options.progress = [](const targeting::IterationReport& r) {
+    std::fprintf(stderr,
+                 "iteration %3d  margin %9.2f lb  max violation %10.4g  step %9.3g  "
+                 "evaluations %5d  %7.1f s\n",
+                 r.iteration, r.objective / kLb, r.max_violation, r.step_norm, r.evaluations,
+                 r.elapsed_s);
+  };
+  const targeting::SolverSummary summary = targeting::Solve(problem, seed, options);
+  const sim::FlightResult flight = problem.Fly(summary.x);
+  const Eigen::VectorXd g = targeting::ConstraintValues(spec, mission, flight);
+  const std::string termination = targeting::TerminationName(summary.termination);
+
+  if (cl.Has("json")) {
+    util::Json j = FlightJson(flight, model_name, termination);
+    util::Json controls = util::Json::Array();
+    for (std::size_t k = 0; k < spec.controls.size(); ++k) {
+      const auto& d = spec.controls[k];
+      util::Json c = util::Json::Object();
+      c["name"] = d.name;
+      c["unit"] = d.unit;
+      c["value"] = summary.x[static_cast<Eigen::Index>(k)] / d.unit_factor;
+      c["seed"] = seed[static_cast<Eigen::Index>(k)] / d.unit_factor;
+      c["lower"] = d.lower / d.unit_factor;
+      c["upper"] = d.upper / d.unit_factor;
+      controls.push_back(std::move(c));
+    }
+    j["controls"] = std::move(controls);
+    util::Json constraints = util::Json::Array();
+    for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+      const auto& d = spec.constraints[k];
+      const double v = g[static_cast<Eigen::Index>(k)];
+      util::Json c = util::Json::Object();
+      c["name"] = d.name;
+      c["unit"] = d.unit;
+      c["value"] = v / d.unit_factor;
+      if (std::isfinite(d.lower)) c["lower"] = d.lower / d.unit_factor;
+      if (std::isfinite(d.upper)) c["upper"] = d.upper / d.unit_factor;
+      c["satisfied"] = v >= d.lower - d.tolerance && v <= d.upper + d.tolerance;
+      constraints.push_back(std::move(c));
+    }
+    j["constraints"] = std::move(constraints);
+    j["iterations"] = summary.iterations;
+    j["evaluations"] = summary.evaluations;
+    j["wall_s"] = summary.wall_s;
+    j["termination"] = termination;
+    j["termination_message"] = summary.termination_message;
+    j["condition_before"] = summary.condition_before;
+    j["condition_after"] = summary.condition_after;
+    std::cout << j.Dump() << "\n";
+  } else {
+    std::printf("Mission %s, wind %s, %s, %s differences\n\n", mission.name().c_str(),
+                wind_file.c_str(), model_name.c_str(), gradients.c_str());
+    std::printf("%s: %s\n", termination.c_str(), summary.termination_message.c_str());
+    std::printf(
+        "%d iterations, %d trajectories, %.1f s; constraint Jacobian condition %.3g -> "
+        "%.3g with the scaling\n\n",
+        summary.iterations, summary.evaluations, summary.wall_s, summary.condition_before,
+        summary.condition_after);
+    std::printf("%-26s %14s %14s %14s %14s  %s\n", "control", "seed", "value", "lower", "upper",
+                "unit");
+    for (std::size_t k = 0; k < spec.controls.size(); ++k) {
+      const auto& d = spec.controls[k];
+      std::printf("%-26s %14.6g %14.6g %14.6g %14.6g  %s\n", d.name.c_str(),
+                  seed[static_cast<Eigen::Index>(k)] / d.unit_factor,
+                  summary.x[static_cast<Eigen::Index>(k)] / d.unit_factor, d.lower / d.unit_factor,
+                  d.upper / d.unit_factor, d.unit.c_str());
+    }
+    std::printf("\n%-26s %14s %14s %14s  %-6s %s\n", "constraint", "value", "lower", "upper", "met",
+                "unit");
+    for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+      const auto& d = spec.constraints[k];
+      const double v = g[static_cast<Eigen::Index>(k)];
+      const bool met = v >= d.lower - d.tolerance && v <= d.upper + d.tolerance;
+      std::printf("%-26s %14.6g %14.6g %14.6g  %-6s %s\n", d.name.c_str(), v / d.unit_factor,
+                  d.lower / d.unit_factor, d.upper / d.unit_factor, met ? "yes" : "NO",
+                  d.unit.c_str());
+    }
+    std::printf("\n");
+    PrintFlightReport(flight);
+  }
+  if (summary.termination == targeting::SolverSummary::kFailure) return 1;
+  return summary.termination == targeting::SolverSummary::kConverged && summary.feasible ? 0 : 1;
+}
+
+}  // namespace titan::client
