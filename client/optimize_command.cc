@@ -108,11 +108,9 @@ int RunOptimize(int argc, const char* const* argv) {
                                 "equations)");
   }
   options.gradients.threads = static_cast<int>(cl.GetInt("threads", 2));
-  // Trajectory steps of 1e-4 of each control's scale: the flight's noise (guidance solve and
-  // event tolerances) sits near 1e-9 of the margin, so smaller steps amplify it into the
-  // differences; at 1e-4 the truncation error of central differences stays below 1e-6 relative
-  // (the smoothness check in tests/unit/sim/flight6dof_smoothness_test.cc).
-  options.gradients.relative_step = cl.GetDouble("fd-step", 1e-4);
+  // Steps of 1e-6 of each control's scale by default (the solver's default); measured on the
+  // bundled calm problem, 1e-4 ended infeasible where 1e-6 converged (docs/validation.md).
+  options.gradients.relative_step = cl.GetDouble("fd-step", 1e-6);
   if (!(options.gradients.relative_step > 0.0) || options.gradients.relative_step > 0.1) {
     throw std::invalid_argument("option --fd-step: must be in (0, 0.1]");
   }
@@ -188,8 +186,10 @@ int RunOptimize(int argc, const char* const* argv) {
     j["wall_s"] = summary.wall_s;
     j["termination"] = termination;
     j["termination_message"] = summary.termination_message;
-    j["condition_before"] = summary.condition_before;
-    j["condition_after"] = summary.condition_after;
+    // JSON has no infinity: a rank-deficient Jacobian's condition number is null.
+    auto finite_or_null = [](double v) { return std::isfinite(v) ? util::Json(v) : util::Json(); };
+    j["condition_before"] = finite_or_null(summary.condition_before);
+    j["condition_after"] = finite_or_null(summary.condition_after);
     std::cout << j.Dump() << "\n";
   } else {
     std::printf("Mission %s, wind %s, %s, %s differences\n\n", mission.name().c_str(),

@@ -61,6 +61,13 @@ set_tests_properties(titan_top_simulate_3dof_json PROPERTIES
 add_test(NAME titan_top_simulate_rejects_unknown_model COMMAND titan-top simulate --model 4dof)
 set_tests_properties(titan_top_simulate_rejects_unknown_model PROPERTIES
   PASS_REGULAR_EXPRESSION "option --model: '4dof' is not 6dof or 3dof")
+add_test(NAME titan_top_optimize_json COMMAND titan-top optimize --max-iterations 1 --json)
+set_tests_properties(titan_top_optimize_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"termination\": \"(CONVERGED|MAX_ITERATIONS|INFEASIBLE)\"")
+add_test(NAME titan_top_optimize_rejects_unknown_seed COMMAND titan-top optimize --seeds
+         ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_seed.json)
+set_tests_properties(titan_top_optimize_rejects_unknown_seed PROPERTIES
+  PASS_REGULAR_EXPRESSION "controls.pitch: unknown control")
 add_test(NAME titan_top_autopilot COMMAND titan-top autopilot)
 set_tests_properties(titan_top_autopilot PROPERTIES
   PASS_REGULAR_EXPRESSION "design points, 0 channel designs missed the spec")

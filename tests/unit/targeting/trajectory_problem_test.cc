@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <string>
@@ -11,6 +12,7 @@
 #include "common/mission/mission.h"
 #include "common/mission/wind_file.h"
 #include "common/sim/flight6dof.h"
+#include "common/targeting/solver.h"
 #include "tests/unit/mission/temp_mission.h"
 
 namespace titan::targeting {
@@ -139,6 +141,39 @@ TEST(TrajectoryProblem, ControlsReachTheFlight) {
   ASSERT_TRUE(c.ok) << c.message;
   EXPECT_NE(c.objective, a.objective);
   EXPECT_EQ(c.constraints[0], a.constraints[0]);  // stage 0 untouched
+}
+
+// The calm 6-DOF optimisation with central differences: the seed (the mission's controls) breaks
+// the max-q limit of 730 psf (739 psf); SQP restores it and converges to a feasible point.
+// Measured: 17 iterations, 532 trajectories, margin 2051.4 lb.
+TEST(TrajectoryOptimisation, CalmSixDofConvergesToAFeasiblePoint) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k6Dof, {}, &Autopilot());
+  const Eigen::VectorXd seed = problem.Seed();
+  const Evaluation at_seed = problem.Evaluate(seed);
+  ASSERT_TRUE(at_seed.ok);
+  EXPECT_GT(at_seed.constraints[0], spec.constraints[0].upper);  // max q above its limit
+  SolverOptions options;
+  options.max_iterations = 60;
+  options.gradients.scheme = FiniteDifferenceOptions::kCentral;
+  options.gradients.threads = 2;
+  const SolverSummary summary = Solve(problem, seed, options);
+  std::printf(
+      "[ measure  ] calm 6-DOF optimisation: %s, %d iterations, %d trajectories, margin "
+      "%.2f lb (seed %.2f lb, infeasible)\n",
+      TerminationName(summary.termination), summary.iterations, summary.evaluations,
+      summary.at_x.objective / 0.45359237, at_seed.objective / 0.45359237);
+  EXPECT_EQ(summary.termination, SolverSummary::kConverged) << summary.termination_message;
+  EXPECT_TRUE(summary.feasible) << summary.termination_message;
+  ASSERT_TRUE(summary.at_x.ok);
+  for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+    const auto& c = spec.constraints[k];
+    const double v = summary.at_x.constraints[static_cast<Eigen::Index>(k)];
+    EXPECT_GE(v, c.lower - c.tolerance) << c.name;
+    EXPECT_LE(v, c.upper + c.tolerance) << c.name;
+  }
+  // Paper, Table 6: about 2,100 lb.
+  EXPECT_NEAR(summary.at_x.objective / 0.45359237, 2100.0, 100.0);
 }
 
 }  // namespace
