@@ -58,8 +58,9 @@ class Smooth : public test_problems::AnalyticProblem {
 
 // Step sweep (relative_step h; step = h * scale). Truncation error is c h (forward) and c h^2
 // (central) until rounding (~eps / h) takes over; the measured table is printed by the test and
-// quoted in docs/models-sqp.md. The ratios per decade of step are checked where truncation
-// dominates: 10 (first order, h 1e-2..1e-5) and 100 (second order, h 1e-2..1e-4), within 20 %.
+// quoted in docs/models.md ("The optimiser"). The ratios per decade of step are checked where
+// truncation dominates: 10 (first order, h 1e-2..1e-5) and 100 (second order, h 1e-2..1e-4), within
+// 20 %.
 TEST(FiniteDifferenceJacobian, ForwardIsFirstOrderAndCentralSecondOrder) {
   const Smooth p;
   const Eigen::VectorXd x = Eigen::Vector3d(1.2, 0.7, 1.5);
