@@ -84,6 +84,18 @@ alpha_pct_all, _ = history_difference("alpha_deg", 1.0, c6["poi"]["time_s"])
 rate_pct_all, rate_peak_all = history_difference("q_dps", 1.0, c6["poi"]["time_s"])
 shutil.rmtree(tmp)
 
+
+def optimize(*args):
+    run = subprocess.run([top, "optimize", "--json", "--threads", "2", *args],
+                         capture_output=True, text=True)
+    if not run.stdout:
+        sys.exit("titan-top optimize %s failed: %s" % (" ".join(args), run.stderr))
+    return json.loads(run.stdout), run.stderr.count("iteration ")
+
+
+opt_calm, _ = optimize()
+opt_severe, _ = optimize("--wind", "data/winds/severe.csv")
+
 # Stage 0 pitch-program scan (see "Not calibrated"): edited copies of the bundled mission.
 # Kick over 10-25 s, then per segment (25-55, 55-85, 85-131 s) rate [deg/s] and angular
 # acceleration [deg/s^2], fitted by coordinate descent to minimise the sum of alpha^2 over
@@ -197,6 +209,25 @@ L += ["", "## Table 5: conditions at POI (upper-stage separation)", "",
       "| severe, 3-DOF | %.1f | %.0f | %.0f | - | - |" % (w["max_q_psf"], w["max_qalpha_psf_deg"], w["max_qbeta_psf_deg"]),
       "", "max alpha is over the whole flight after 10 s: the largest values come in stages I and II,",
       "where q is zero and the angle is meaningless for loads.",
+      "", "### Optimisation, first results (6-DOF, central differences)", "",
+      "`titan-top optimize` (SQP over the 14 bundled controls, 9 constraints; 2 threads):", "",
+      "| case | termination | iterations | trajectories | wall, s | margin, lb | constraints not met |",
+      "|---|---|---|---|---|---|---|"]
+for label, o in (("calm", opt_calm), ("severe wind", opt_severe)):
+    unmet = ", ".join("%s %.4g (limit %.4g %s)" % (c["name"], c["value"], c.get("upper", c.get("lower", 0.0)), c["unit"])
+                      for c in o["constraints"] if not c["satisfied"]) or "none"
+    L.append("| %s | %s | %d | %d | %.1f | %.1f | %s |" % (label, o["termination"], o["iterations"], o["evaluations"], o["wall_s"], o["margin_lb"], unmet))
+L += ["",
+      "Not yet the paper's Table 6. The calm seed (the bundled controls) breaks the max-q limit;",
+      "SQP restores it and stops at a feasible point, but its iterates oscillate between",
+      "near-feasible points of higher margin and feasible ones of lower margin, and the converged",
+      "margin depends on the finite-difference step (measured: %.0f lb with steps of 1e-6 of each" % opt_calm["margin_lb"],
+      "control's scale; a step of 1e-4 ended infeasible). In the severe wind the optimiser does not",
+      "yet bring q-alpha under its limit. The constraint Jacobian's condition number at the seed",
+      "(%s raw, %s scaled in the calm case) points at the scaling; the 3-DOF baseline, the"
+      % tuple("%.3g" % v if v is not None else "infinite" for v in (opt_calm["condition_before"], opt_calm["condition_after"])),
+      "classical alpha/beta constraints and the table follow. Wall times are those of a",
+      "machine busy with other work (the same calm run took 9 s on a quieter one).",
       "", "## 6-DOF minus 3-DOF (same controls, calm)", "",
       "| quantity | 6-DOF | 3-DOF | difference |", "|---|---|---|---|",
       "| margin, lb | %.2f | %.2f | %.2f |" % (c6["margin_lb"], c["margin_lb"], c6["margin_lb"] - c["margin_lb"]),
