@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The main job, end to end, on the bundled Titan IV mission: installs the dependencies, builds
 # the release preset, fits the SRM table, starts a titan-server on this machine (loopback DDS,
-# a free domain), flies the mission through it with the calm and the severe wind and with the
-# bundled upper-air sounding (progress, then the events, injection conditions, margin and
-# loads), lists the server, and stops it cleanly.
+# a free domain), flies the mission through it (6-DOF) with the calm and the severe wind and
+# with the bundled upper-air sounding (progress, then the events, injection conditions, margin
+# and loads), lists the server, stops it cleanly, and optimises the calm flight's margin over
+# the mission's targeting controls with the engine command line.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/install-deps.sh
@@ -45,7 +46,7 @@ done
 cat "$log"
 
 echo
-echo "== The Titan IV flight, go-inertial to park-orbit inject (3-DOF, RKL3 at 0.5 s), calm wind =="
+echo "== The Titan IV flight, go-inertial to park-orbit inject (6-DOF, RKL3 at 0.5 s), calm wind =="
 "$bin/titan-client" simulate --server quickstart --mission titan4 --wind data/winds/calm.csv
 echo
 echo "== The same flight into the bundled severe wind =="
@@ -71,3 +72,13 @@ if [ "$rc" -ne 0 ]; then
   exit 1
 fi
 echo "titan-server stopped cleanly (exit 0)"
+
+echo
+echo "== Optimising the stage II margin (6-DOF, calm, SQP with central differences; the service"
+echo "   takes optimisation requests once they land there) =="
+opt_rc=0
+"$bin/titan-top" optimize --max-iterations 40 || opt_rc=$?
+if [ "$opt_rc" -eq 2 ]; then
+  echo "quickstart: titan-top optimize rejected its input" >&2
+  exit 1
+fi

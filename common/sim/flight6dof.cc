@@ -15,6 +15,7 @@
 #include "common/math/quaternion.h"
 #include "common/sim/ascent_modes.h"
 #include "common/sim/engine_set.h"
+#include "common/sim/flight_runner.h"
 
 namespace titan::sim {
 
@@ -368,7 +369,6 @@ FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindPro
   double heating = 0.0;
   const auto specs = MissionEventSpecs(mission, &staging, &heating);
   flight.set_thresholds(staging, heating);
-  const double t0 = mission.event(EventId::kGoInertial).time;
 
   FlightResult result;
   auto observe = [&](double t, const Eigen::VectorXd& x) {
@@ -390,35 +390,7 @@ FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindPro
         std::max(result.max_quaternion_norm_error, std::abs(s.q_IB.norm() - 1.0));
     if (keep_history) result.history.push_back(s);
   };
-  SequenceResult run;
-  try {
-    run = options.use_cvodes ? RunSequence(options.cvodes, flight, t0, flight.InitialState(t0),
-                                           specs, options.t_max, observe)
-                             : RunSequence(options.integrator, flight, t0, flight.InitialState(t0),
-                                           specs, options.t_max, observe);
-  } catch (const std::runtime_error& e) {
-    result.completed = false;
-    result.message = e.what();
-    return result;
-  }
-  for (const auto& e : run.events) result.events.push_back({e.name, e.t});
-  result.max_dynamic_pressure = std::max(result.max_dynamic_pressure, flight.max_q_at_event());
-  result.steps = run.steps;
-  result.derivative_evaluations = run.derivative_evaluations;
-  result.poi = flight.Sample(run.t, run.x);
-  const std::string failure = flight.modes().guidance_failure();
-  result.completed = run.terminated && failure.empty();
-  if (!run.terminated) {
-    result.message =
-        "the flight did not reach upper-stage separation by t = " + std::to_string(run.t) + " s";
-  }
-  if (!failure.empty()) result.message = failure;
-  // Without a guidance cutoff (a flight that starved or lost its guidance) the mass where it
-  // ended stands for the cutoff mass: the margin is then at most minus the reserve, not minus
-  // the whole burnout mass.
-  result.cutoff_mass =
-      flight.modes().cutoff_mass() > 0.0 ? flight.modes().cutoff_mass() : run.x[kMassIndex];
-  result.margin = mission.propellant_margin().Margin(result.cutoff_mass);
+  RunFlight(mission, options, flight, specs, observe, &result);
   return result;
 }
 

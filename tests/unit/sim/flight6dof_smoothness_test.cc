@@ -15,22 +15,16 @@
 #include "common/mission/mission.h"
 #include "common/mission/wind_file.h"
 #include "common/sim/flight6dof.h"
+#include "tests/unit/sim/bundled_mission.h"
 
 namespace titan::sim {
 namespace {
 
+using testing_support::Autopilot;
+using testing_support::Titan4;
+using testing_support::Wind;
+
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-const mission::Mission& Titan4() {
-  static const mission::Mission m =
-      mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
-  return m;
-}
-
-const gnc::AutopilotSchedule& Autopilot() {
-  static const gnc::AutopilotSchedule a = DesignAutopilot(Titan4());
-  return a;
-}
 
 struct Outputs {
   double margin;  // [lb]

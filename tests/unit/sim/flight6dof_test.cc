@@ -13,28 +13,18 @@
 #include "common/math/orbital_elements.h"
 #include "common/mission/mission.h"
 #include "common/mission/wind_file.h"
+#include "tests/unit/sim/bundled_mission.h"
 
 namespace titan::sim {
 namespace {
 
+using testing_support::Autopilot;
+using testing_support::Titan4;
+using testing_support::Wind;
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kNmi = 1852.0;
 constexpr double kLb = 0.45359237;
-
-const mission::Mission& Titan4() {
-  static const mission::Mission m =
-      mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
-  return m;
-}
-
-environment::WindProfile Wind(const std::string& name) {
-  return mission::ReadWindProfile(std::string(TITAN_DATA_DIR) + "/winds/" + name + ".csv");
-}
-
-const gnc::AutopilotSchedule& Autopilot() {
-  static const gnc::AutopilotSchedule a = DesignAutopilot(Titan4());
-  return a;
-}
 
 FlightResult Fly(const char* wind_name, const FlightOptions& options = {}, bool history = false) {
   const auto wind = Wind(wind_name);

@@ -14,25 +14,19 @@
 #include "common/sim/flight6dof.h"
 #include "common/targeting/solver.h"
 #include "tests/unit/mission/temp_mission.h"
+#include "tests/unit/sim/bundled_mission.h"
 
 namespace titan::targeting {
 namespace {
+
+using sim::testing_support::Autopilot;
+using sim::testing_support::Titan4;
+using sim::testing_support::Wind;
 
 using mission::testing_support::TempMissionDir;
 using testing::HasSubstr;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-const mission::Mission& Titan4() {
-  static const mission::Mission m =
-      mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
-  return m;
-}
-
-const gnc::AutopilotSchedule& Autopilot() {
-  static const gnc::AutopilotSchedule a = sim::DesignAutopilot(Titan4());
-  return a;
-}
 
 TEST(TargetingSpec, BundledMissionDefinesTheTable1Problem) {
   const TargetingSpec spec = LoadTargetingSpec(Titan4());
