@@ -47,8 +47,8 @@ struct FlightSample {
   Eigen::Vector4d q_IB = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);  //!< attitude, scalar first
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();               //!< [rad/s] body rate
   Eigen::Vector3d attitude_error_B = Eigen::Vector3d::Zero();  //!< [rad] roll, pitch, yaw
-  Eigen::Vector3d control =
-      Eigen::Vector3d::Zero();      //!< [rad] autopilot commands (roll, pitch, yaw)
+  //! [rad] the autopilot's channel commands (roll, pitch, yaw), before each engine's limit
+  Eigen::Vector3d control = Eigen::Vector3d::Zero();
   double max_deflection = 0.0;      //!< [rad] largest |deflection| of any engine after the limits
   bool deflection_limited = false;  //!< an engine's deflection was clamped at its limit
   Eigen::Vector2d pseudo_integral = Eigen::Vector2d::Zero();    //!< [m/s] xi, pitch and yaw
@@ -69,9 +69,9 @@ struct FlightOptions {
   std::optional<double> quaternion_gain;
   double t_max = 2000.0;  //!< [s] safety stop
   //! The stage 0 steering (roll rate, pitch and yaw rates and accelerations per segment) to fly
-  //! instead of the mission's: the optimiser's controls. Unset: the mission's. (6-DOF flight.)
+  //! instead of the mission's: the optimiser's controls. Unset: the mission's.
   std::optional<mission::Stage0Steering> steering;
-  //! The stage I burnout aim instead of the mission's. Unset: the mission's. (6-DOF flight.)
+  //! The stage I burnout aim instead of the mission's. Unset: the mission's.
   std::optional<mission::BurnoutAim> stage1_aim;
 };
 

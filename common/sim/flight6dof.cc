@@ -56,7 +56,7 @@ struct Evaluation {
   double thrust = 0.0;                                       // [N]
   double sensed_axial = 0.0;                                 // [m/s^2]
   double weight = 0.0;                                       // [N]
-  Eigen::Vector3d control = Eigen::Vector3d::Zero();         // [rad] after the limits
+  Eigen::Vector3d control = Eigen::Vector3d::Zero();         // [rad] channels, before limits
   Eigen::Vector3d attitude_error = Eigen::Vector3d::Zero();  // [rad]
   double max_deflection = 0.0;
   bool limited = false;
