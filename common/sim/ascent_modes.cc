@@ -250,14 +250,14 @@ Eigen::Vector3d AscentModes::OpenLoopRate(double t) const {
   return schedule_.CommandedRate(t, phase_time_);
 }
 
-Eigen::Vector3d AscentModes::CommandRate(double t, const Eigen::VectorXd& x) const {
+Eigen::Vector3d AscentModes::CommandRate(double t, const Eigen::Matrix3d& R_cmd) const {
   if (steering_ == Steering::kOpenLoop) return OpenLoopRate(t);
   if (steering_ == Steering::kHold || !held_.valid) return Eigen::Vector3d::Zero();
   constexpr double kDt = 1e-3;  // [s]
   const Eigen::Vector3d u = gnc::ThrustDirection(held_, t);
   const Eigen::Vector3d u_dot =
       (gnc::ThrustDirection(held_, t + kDt) - gnc::ThrustDirection(held_, t - kDt)) / (2.0 * kDt);
-  return CommandAttitude(t, x).transpose() * u.cross(u_dot);
+  return R_cmd.transpose() * u.cross(u_dot);
 }
 
 void AscentModes::SetInitialState(double t0, Eigen::VectorXd& x) const {

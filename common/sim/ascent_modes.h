@@ -83,7 +83,8 @@ class AscentModes {
   //! feed-forward): the open-loop rate in stage 0; under guidance the turn of the thrust
   //! direction u, u x du/dt (du/dt by a central difference over +-1e-3 s of the smooth law),
   //! without the slow roll of z_B with the local vertical; zero while the direction is held.
-  Eigen::Vector3d CommandRate(double t, const Eigen::VectorXd& x) const;
+  //! R_cmd is CommandAttitude(t, x), which the caller has already formed.
+  Eigen::Vector3d CommandRate(double t, const Eigen::Matrix3d& R_cmd) const;
 
   //! Initial common state at t0 on the pad (moving with the Earth), the rest of x untouched;
   //! x must have at least kCommonStateSize entries.

@@ -262,7 +262,7 @@ class Flight6Dof final : public HybridSystem {
     const Eigen::Vector3d error =
         error_limited ? Eigen::Vector3d(e.attitude_error * (kMaxAttitudeError / error_angle))
                       : e.attitude_error;
-    const Eigen::Vector3d rate_error = w - Re * modes_.CommandRate(t, x);
+    const Eigen::Vector3d rate_error = w - Re * modes_.CommandRate(t, R_cmd);
     const gnc::AutopilotGains gains = autopilot_.At(PhaseOf(modes_), t);
     const double relief =
         gnc::LoadReliefRamp(t, load_relief_start_, load_relief_end_, kLoadReliefRamp);
