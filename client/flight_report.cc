@@ -4,6 +4,8 @@
 #include <numbers>
 
 #include "common/math/orbital_elements.h"
+#include "common/mission/wind_file.h"
+#include "common/util/data_paths.h"
 
 namespace titan::client {
 
@@ -25,6 +27,21 @@ Poi PoiOf(const sim::FlightSample& s) {
 }
 
 }  // namespace
+
+FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir) {
+  std::string data;
+  auto data_dir = [&]() {
+    if (data.empty()) data = util::ResolveDataDir(cl.GetString("data", ""), bundled_data_dir);
+    return data;
+  };
+  const std::string mission_dir =
+      cl.Has("mission") ? cl.GetString("mission", "") : data_dir() + "/missions/titan4";
+  std::string wind_file =
+      cl.Has("wind") ? cl.GetString("wind", "") : data_dir() + "/winds/calm.csv";
+  mission::Mission mission = mission::LoadMission(mission_dir);
+  environment::WindProfile wind = mission::ReadWindFile(wind_file);
+  return {std::move(mission), std::move(wind), std::move(wind_file)};
+}
 
 util::Json FlightJson(const sim::FlightResult& r, const std::string& model,
                       const std::string& status) {

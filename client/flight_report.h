@@ -4,10 +4,22 @@
 
 #include <string>
 
+#include "common/environment/wind_profile.h"
+#include "common/mission/mission.h"
 #include "common/sim/flight3dof.h"
+#include "common/util/command_line.h"
 #include "common/util/json.h"
 
 namespace titan::client {
+
+//! The mission and wind of a command's --mission, --wind and --data options (defaults: the
+//! bundled Titan IV mission and calm wind under the data directory).
+struct FlightInputs {
+  mission::Mission mission;
+  environment::WindProfile wind;
+  std::string wind_file;
+};
+FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir);
 
 //! status ("SIMULATED" or "FAILED" unless given), message, model, events, poi, margin_lb, loads
 //! (and the 6-DOF maxima), steps, derivative_evaluations.

@@ -15,12 +15,10 @@
 #include "client/flight_report.h"
 #include "client/top_commands.h"
 #include "common/mission/mission.h"
-#include "common/mission/wind_file.h"
 #include "common/sim/flight6dof.h"
 #include "common/targeting/solver.h"
 #include "common/targeting/trajectory_problem.h"
 #include "common/util/command_line.h"
-#include "common/util/data_paths.h"
 #include "common/util/json.h"
 
 namespace titan::client {
@@ -120,17 +118,10 @@ int RunOptimize(int argc, const char* const* argv) {
   options.max_iterations = static_cast<int>(cl.GetInt("max-iterations", 50));
   if (options.max_iterations < 0) throw std::invalid_argument("option --max-iterations: >= 0");
 
-  std::string data;
-  auto data_dir = [&]() {
-    if (data.empty()) data = util::ResolveDataDir(cl.GetString("data", ""), TITAN_DATA_DIR);
-    return data;
-  };
-  const std::string mission_dir =
-      cl.Has("mission") ? cl.GetString("mission", "") : data_dir() + "/missions/titan4";
-  const std::string wind_file =
-      cl.Has("wind") ? cl.GetString("wind", "") : data_dir() + "/winds/calm.csv";
-  const auto mission = mission::LoadMission(mission_dir);
-  const auto wind = mission::ReadWindFile(wind_file);
+  const FlightInputs inputs = LoadFlightInputs(cl, TITAN_DATA_DIR);
+  const mission::Mission& mission = inputs.mission;
+  const environment::WindProfile& wind = inputs.wind;
+  const std::string& wind_file = inputs.wind_file;
   const auto spec = targeting::LoadTargetingSpec(mission);
   const targeting::TrajectoryProblem problem(mission, spec, &wind, model);
   Eigen::VectorXd seed = problem.Seed();

@@ -14,11 +14,9 @@
 #include "client/top_commands.h"
 #include "common/environment/wgs84.h"
 #include "common/mission/mission.h"
-#include "common/mission/wind_file.h"
 #include "common/sim/flight3dof.h"
 #include "common/sim/flight6dof.h"
 #include "common/util/command_line.h"
-#include "common/util/data_paths.h"
 #include "common/util/json.h"
 
 namespace titan::client {
@@ -66,17 +64,10 @@ int RunSimulate(int argc, const char* const* argv) {
   if (!(options.integrator.nominal_step > 0.0) || options.integrator.nominal_step > 10.0) {
     throw std::invalid_argument("option --step: must be in (0, 10] s");
   }
-  std::string data;
-  auto data_dir = [&]() {
-    if (data.empty()) data = util::ResolveDataDir(cl.GetString("data", ""), TITAN_DATA_DIR);
-    return data;
-  };
-  const std::string mission_dir =
-      cl.Has("mission") ? cl.GetString("mission", "") : data_dir() + "/missions/titan4";
-  const std::string wind_file =
-      cl.Has("wind") ? cl.GetString("wind", "") : data_dir() + "/winds/calm.csv";
-  const auto mission = mission::LoadMission(mission_dir);
-  const auto wind = mission::ReadWindFile(wind_file);
+  const FlightInputs inputs = LoadFlightInputs(cl, TITAN_DATA_DIR);
+  const mission::Mission& mission = inputs.mission;
+  const environment::WindProfile& wind = inputs.wind;
+  const std::string& wind_file = inputs.wind_file;
   const std::string history_file = cl.GetString("history", "");
 
   const bool keep = !history_file.empty();
