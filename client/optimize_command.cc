@@ -16,6 +16,7 @@
 #include "client/top_commands.h"
 #include "common/mission/mission.h"
 #include "common/sim/flight6dof.h"
+#include "common/targeting/solution_table.h"
 #include "common/targeting/solver.h"
 #include "common/targeting/trajectory_problem.h"
 #include "common/util/command_line.h"
@@ -35,30 +36,16 @@ Eigen::VectorXd ReadSeeds(const std::string& path, const targeting::TargetingSpe
   if (controls == nullptr || !controls->is_object()) {
     throw std::invalid_argument(path + ": expected {\"controls\": {name: value}}");
   }
+  std::vector<targeting::NamedControlValue> values;
   for (std::size_t k = 0; k < controls->size(); ++k) {
     const std::string& name = controls->key(k);
     const util::Json& v = controls->value(k);
-    std::size_t index = spec.controls.size();
-    for (std::size_t i = 0; i < spec.controls.size(); ++i) {
-      if (spec.controls[i].name == name) index = i;
+    if (!v.is_number()) {
+      throw std::invalid_argument(path + ": controls." + name + ": must be a number");
     }
-    if (index == spec.controls.size()) {
-      throw std::invalid_argument(path + ": controls." + name + ": unknown control");
-    }
-    if (!v.is_number() || !std::isfinite(v.AsNumber())) {
-      throw std::invalid_argument(path + ": controls." + name + ": must be a finite number");
-    }
-    const auto& d = spec.controls[index];
-    const double si = v.AsNumber() * d.unit_factor;
-    if (si < d.lower || si > d.upper) {
-      throw std::invalid_argument(
-          path + ": controls." + name + ": " + std::to_string(v.AsNumber()) + " " + d.unit +
-          " is outside the bounds [" + std::to_string(d.lower / d.unit_factor) + ", " +
-          std::to_string(d.upper / d.unit_factor) + "]");
-    }
-    x[static_cast<Eigen::Index>(index)] = si;
+    values.push_back({name, v.AsNumber()});
   }
-  return x;
+  return targeting::ApplyNamedControls(spec, values, std::move(x), path + ": controls");
 }
 
 }  // namespace
@@ -142,33 +129,32 @@ int RunOptimize(int argc, const char* const* argv) {
   const sim::FlightResult flight = problem.Fly(summary.x);
   const Eigen::VectorXd g = targeting::ConstraintValues(spec, mission, flight);
   const std::string termination = targeting::TerminationName(summary.termination);
+  const auto control_rows = targeting::ControlRows(spec, seed, summary.x);
+  const auto constraint_rows = targeting::ConstraintRows(spec, g);
 
   if (cl.Has("json")) {
     util::Json j = FlightJson(flight, model_name, termination);
     util::Json controls = util::Json::Array();
-    for (std::size_t k = 0; k < spec.controls.size(); ++k) {
-      const auto& d = spec.controls[k];
+    for (const auto& row : control_rows) {
       util::Json c = util::Json::Object();
-      c["name"] = d.name;
-      c["unit"] = d.unit;
-      c["value"] = summary.x[static_cast<Eigen::Index>(k)] / d.unit_factor;
-      c["seed"] = seed[static_cast<Eigen::Index>(k)] / d.unit_factor;
-      c["lower"] = d.lower / d.unit_factor;
-      c["upper"] = d.upper / d.unit_factor;
+      c["name"] = row.name;
+      c["unit"] = row.unit;
+      c["value"] = row.value;
+      c["seed"] = row.seed;
+      c["lower"] = row.lower;
+      c["upper"] = row.upper;
       controls.push_back(std::move(c));
     }
     j["controls"] = std::move(controls);
     util::Json constraints = util::Json::Array();
-    for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
-      const auto& d = spec.constraints[k];
-      const double v = g[static_cast<Eigen::Index>(k)];
+    for (const auto& row : constraint_rows) {
       util::Json c = util::Json::Object();
-      c["name"] = d.name;
-      c["unit"] = d.unit;
-      c["value"] = v / d.unit_factor;
-      if (std::isfinite(d.lower)) c["lower"] = d.lower / d.unit_factor;
-      if (std::isfinite(d.upper)) c["upper"] = d.upper / d.unit_factor;
-      c["satisfied"] = v >= d.lower - d.tolerance && v <= d.upper + d.tolerance;
+      c["name"] = row.name;
+      c["unit"] = row.unit;
+      c["value"] = row.value;
+      if (std::isfinite(row.lower)) c["lower"] = row.lower;
+      if (std::isfinite(row.upper)) c["upper"] = row.upper;
+      c["satisfied"] = row.satisfied;
       constraints.push_back(std::move(c));
     }
     j["constraints"] = std::move(constraints);
@@ -193,22 +179,15 @@ int RunOptimize(int argc, const char* const* argv) {
         summary.condition_after);
     std::printf("%-26s %14s %14s %14s %14s  %s\n", "control", "seed", "value", "lower", "upper",
                 "unit");
-    for (std::size_t k = 0; k < spec.controls.size(); ++k) {
-      const auto& d = spec.controls[k];
-      std::printf("%-26s %14.6g %14.6g %14.6g %14.6g  %s\n", d.name.c_str(),
-                  seed[static_cast<Eigen::Index>(k)] / d.unit_factor,
-                  summary.x[static_cast<Eigen::Index>(k)] / d.unit_factor, d.lower / d.unit_factor,
-                  d.upper / d.unit_factor, d.unit.c_str());
+    for (const auto& row : control_rows) {
+      std::printf("%-26s %14.6g %14.6g %14.6g %14.6g  %s\n", row.name.c_str(), row.seed, row.value,
+                  row.lower, row.upper, row.unit.c_str());
     }
     std::printf("\n%-26s %14s %14s %14s  %-6s %s\n", "constraint", "value", "lower", "upper", "met",
                 "unit");
-    for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
-      const auto& d = spec.constraints[k];
-      const double v = g[static_cast<Eigen::Index>(k)];
-      const bool met = v >= d.lower - d.tolerance && v <= d.upper + d.tolerance;
-      std::printf("%-26s %14.6g %14.6g %14.6g  %-6s %s\n", d.name.c_str(), v / d.unit_factor,
-                  d.lower / d.unit_factor, d.upper / d.unit_factor, met ? "yes" : "NO",
-                  d.unit.c_str());
+    for (const auto& row : constraint_rows) {
+      std::printf("%-26s %14.6g %14.6g %14.6g  %-6s %s\n", row.name.c_str(), row.value, row.lower,
+                  row.upper, row.satisfied ? "yes" : "NO", row.unit.c_str());
     }
     std::printf("\n");
     PrintFlightReport(flight);

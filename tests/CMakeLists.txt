@@ -67,7 +67,7 @@ set_tests_properties(titan_top_optimize_json PROPERTIES
 add_test(NAME titan_top_optimize_rejects_unknown_seed COMMAND titan-top optimize --seeds
          ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_seed.json)
 set_tests_properties(titan_top_optimize_rejects_unknown_seed PROPERTIES
-  PASS_REGULAR_EXPRESSION "controls.pitch: unknown control")
+  PASS_REGULAR_EXPRESSION "controls\\[0\\] \\(pitch\\): unknown control .pitch.")
 add_test(NAME titan_top_autopilot COMMAND titan-top autopilot)
 set_tests_properties(titan_top_autopilot PROPERTIES
   PASS_REGULAR_EXPRESSION "design points, 0 channel designs missed the spec")
