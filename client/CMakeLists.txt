@@ -1,6 +1,7 @@
 # titan-top: the engine command line, titan::core directly (no DDS).
 add_executable(titan-top titan_top_main.cc fit_report_command.cc atmosphere_command.cc
-                         simulate_command.cc autopilot_command.cc optimize_command.cc flight_report.cc)
+                         simulate_command.cc autopilot_command.cc optimize_command.cc
+                         table6_command.cc flight_report.cc)
 target_include_directories(titan-top PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(titan-top PRIVATE titan::core titan_warnings)
 target_compile_definitions(titan-top PRIVATE TITAN_DATA_DIR="${TITAN_DATA_DIR}"

@@ -28,7 +28,8 @@ Poi PoiOf(const sim::FlightSample& s) {
 
 }  // namespace
 
-FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir) {
+FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir,
+                              const char* default_wind) {
   std::string data;
   auto data_dir = [&]() {
     if (data.empty()) data = util::ResolveDataDir(cl.GetString("data", ""), bundled_data_dir);
@@ -37,7 +38,7 @@ FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_d
   const std::string mission_dir =
       cl.Has("mission") ? cl.GetString("mission", "") : data_dir() + "/missions/titan4";
   std::string wind_file =
-      cl.Has("wind") ? cl.GetString("wind", "") : data_dir() + "/winds/calm.csv";
+      cl.Has("wind") ? cl.GetString("wind", "") : data_dir() + "/" + default_wind;
   mission::Mission mission = mission::LoadMission(mission_dir);
   environment::WindProfile wind = mission::ReadWindFile(wind_file);
   return {std::move(mission), std::move(wind), std::move(wind_file)};

@@ -13,13 +13,14 @@
 namespace titan::client {
 
 //! The mission and wind of a command's --mission, --wind and --data options (defaults: the
-//! bundled Titan IV mission and calm wind under the data directory).
+//! bundled Titan IV mission and `default_wind` under the data directory).
 struct FlightInputs {
   mission::Mission mission;
   environment::WindProfile wind;
   std::string wind_file;
 };
-FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir);
+FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir,
+                              const char* default_wind = "winds/calm.csv");
 
 //! status ("SIMULATED" or "FAILED" unless given), message, model, events, poi, margin_lb, loads
 //! (and the 6-DOF maxima), steps, derivative_evaluations.

@@ -58,8 +58,16 @@ int RunOptimize(int argc, const char* const* argv) {
         "FILE"},
        {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
        {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
+       {"form", true,
+        "load constraints: loads (q-alpha, q-beta) or classical (|alpha|, |beta| over load "
+        "relief; default: loads)",
+        "NAME"},
        {"seeds", true, "JSON file {\"controls\": {name: value}} (default: the mission's)", "FILE"},
        {"gradients", true, "central or forward finite differences (default: central)", "NAME"},
+       {"algorithm", true,
+        "slsqp (SQP) or auglag (augmented Lagrangian around L-BFGS, a slower cross-check; "
+        "default: slsqp)",
+        "NAME"},
        {"threads", true, "trajectory evaluations in parallel (default: 2)", "N"},
        {"max-iterations", true, "iteration limit (default: 50)", "N"},
        {"fd-step", true,
@@ -92,6 +100,14 @@ int RunOptimize(int argc, const char* const* argv) {
                                 "' is not central or forward (nave arrives with the variational "
                                 "equations)");
   }
+  const std::string algorithm = cl.GetString("algorithm", "slsqp");
+  if (algorithm == "slsqp") {
+    options.algorithm = targeting::SolverOptions::kSlsqp;
+  } else if (algorithm == "auglag") {
+    options.algorithm = targeting::SolverOptions::kAuglagLbfgs;
+  } else {
+    throw std::invalid_argument("option --algorithm: '" + algorithm + "' is not slsqp or auglag");
+  }
   options.gradients.threads = static_cast<int>(cl.GetInt("threads", 2));
   // Steps of 1e-6 of each control's scale by default (the solver's default); measured on the
   // bundled calm problem, 1e-4 ended infeasible where 1e-6 converged (docs/validation.md).
@@ -109,7 +125,13 @@ int RunOptimize(int argc, const char* const* argv) {
   const mission::Mission& mission = inputs.mission;
   const environment::WindProfile& wind = inputs.wind;
   const std::string& wind_file = inputs.wind_file;
-  const auto spec = targeting::LoadTargetingSpec(mission);
+  const std::string form_name = cl.GetString("form", "loads");
+  if (form_name != "loads" && form_name != "classical") {
+    throw std::invalid_argument("option --form: '" + form_name + "' is not loads or classical");
+  }
+  const auto spec = targeting::LoadTargetingSpec(
+      mission, form_name == "loads" ? targeting::TargetingForm::kLoads
+                                    : targeting::TargetingForm::kClassical);
   const targeting::TrajectoryProblem problem(mission, spec, &wind, model);
   Eigen::VectorXd seed = problem.Seed();
   if (cl.Has("seeds")) seed = ReadSeeds(cl.GetString("seeds", ""), spec, seed);

@@ -29,6 +29,8 @@ constexpr const char* kUsage =
     "               every design point: plants, gains, poles and stability margins.\n"
     "  optimize     Maximise the stage II propellant margin over the mission's targeting\n"
     "               controls subject to its constraints (SQP, finite differences in parallel).\n"
+    "  table6       The paper's Table 6: 3-DOF optimisation, 6-DOF simulation of its controls,\n"
+    "               6-DOF optimisation, without and with a wind (minutes).\n"
     "\n"
     "Run 'titan-top COMMAND --help' for a command's options.\n"
     "Exit codes: 0 success, 1 the job failed (a flight that did not reach orbit, an\n"
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
     if (command == "simulate") return titan::client::RunSimulate(argc, argv);
     if (command == "autopilot") return titan::client::RunAutopilot(argc, argv);
     if (command == "optimize") return titan::client::RunOptimize(argc, argv);
+    if (command == "table6") return titan::client::RunTable6(argc, argv);
     std::cerr << "titan-top: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const std::invalid_argument& e) {

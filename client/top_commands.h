@@ -11,5 +11,6 @@ int RunAtmosphere(int argc, const char* const* argv);
 int RunSimulate(int argc, const char* const* argv);
 int RunAutopilot(int argc, const char* const* argv);
 int RunOptimize(int argc, const char* const* argv);
+int RunTable6(int argc, const char* const* argv);
 
 }  // namespace titan::client

@@ -1,6 +1,7 @@
 #include "common/sim/ascent_modes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "common/environment/earth_frames.h"
@@ -184,6 +185,14 @@ void AscentModes::OnEvent(std::string_view name, double t, Eigen::VectorXd& x) {
   }
   if (name == "stage2_depletion") {
     stage2_burning_ = false;
+    double thrust = 0.0, flow = 0.0;
+    for (const auto& engine : vehicle_.stage(1).engines) {
+      const auto f = engine.Thrust(0.0);
+      thrust += f.thrust;
+      flow += f.flow;
+    }
+    const double dv = stage2_aim_.speed - x.segment<3>(kVelocityIndex).norm();
+    if (dv > 0.0 && flow > 0.0) shortfall_mass_ = x[kMassIndex] * std::expm1(dv * flow / thrust);
     if (failure_.kind == Failure::kNone) failure_ = {Failure::kDepleted, false, t, {}};
   }
   if (name == "stage2_shutdown") {

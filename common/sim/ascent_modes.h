@@ -27,6 +27,9 @@ inline constexpr int kVelocityIndex = 3;
 inline constexpr int kMassIndex = 6;
 inline constexpr int kCommandQuaternionIndex = 7;
 inline constexpr int kCommonStateSize = 11;
+//! Load relief ramps in over this long after its start and out before its end [s] (the
+//! autopilot's relief gains in 6-DOF, the ideal relief of the classical 3-DOF form).
+inline constexpr double kLoadReliefRampDuration = 5.0;
 
 //! How the attitude command is formed.
 enum class Steering { kOpenLoop, kStage1, kHold, kStage2 };
@@ -102,6 +105,12 @@ class AscentModes {
   Steering steering() const { return steering_; }
   bool in_stage0() const { return configuration_ == vehicle::Configuration::kStage0; }
   double cutoff_mass() const { return cutoff_mass_; }
+  //! [kg] for a flight whose stage II starved before its cutoff: the propellant the missing
+  //! speed would have needed, m (exp(dv / c) - 1) at depletion (dv = aim speed - speed, c the
+  //! engines' vacuum exhaust speed; gravity and steering losses of that burn left out); 0
+  //! otherwise. The margin of such a flight is minus the reserve minus this, so it goes on
+  //! falling (and an optimiser sees which way is up) where the propellant has run out.
+  double shortfall_mass() const { return shortfall_mass_; }
   //! Why the flight failed (guidance without solution, depletion, ground impact); empty if not.
   //! The message is built only here.
   std::string guidance_failure() const;
@@ -132,6 +141,7 @@ class AscentModes {
   gnc::SteeringParameters held_;
   Eigen::Vector3d hold_direction_ = Eigen::Vector3d::UnitX();
   double cutoff_mass_ = 0.0;
+  double shortfall_mass_ = 0.0;
   // Why the flight failed, kept as data (a failing guidance cycle repeats every second; the
   // message is built once, by guidance_failure()).
   struct Failure {

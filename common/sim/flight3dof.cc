@@ -1,5 +1,6 @@
 #include "common/sim/flight3dof.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,7 +44,10 @@ class Flight3Dof final : public HybridSystem {
                options.stage1_aim.value_or(mission.stage1_burnout_aim())),
         vehicle_(mission.vehicle()),
         wind_(wind),
-        quaternion_gain_(EffectiveQuaternionGain(options)) {}
+        quaternion_gain_(EffectiveQuaternionGain(options)),
+        ideal_load_relief_(options.ideal_load_relief),
+        load_relief_start_(mission.event(EventId::kLoadReliefStart).time),
+        load_relief_end_(mission.event(EventId::kLoadReliefEnd).time) {}
 
   int size() const override { return kStateSize; }
 
@@ -76,6 +80,12 @@ class Flight3Dof final : public HybridSystem {
   void OnEvent(std::string_view name, double t, Eigen::VectorXd& x) override {
     InvalidateCache();  // the mode changes
     if (name == "max_q") max_q_at_event_ = CachedEvaluate(t, x).air.dynamic_pressure;
+    if (name == "load_relief_end" && ideal_load_relief_) {
+      // The open-loop program goes on from the relieved attitude (no swing back to the command
+      // the rates inside load relief would have made).
+      x.segment<4>(kCommandQuaternionIndex) =
+          math::QuaternionFromRotationMatrix(CachedEvaluate(t, x).R_IB);
+    }
     modes_.OnEvent(name, t, x);
     InvalidateCache();
   }
@@ -88,6 +98,10 @@ class Flight3Dof final : public HybridSystem {
 
   void AppendBreakTimes(double t, double t_max, std::vector<double>& times) const override {
     modes_.AppendBreakTimes(t, t_max, times);
+    if (!ideal_load_relief_) return;
+    // Steps land on the ramp's end, so that no step straddles its kink.
+    const double b = load_relief_start_ + kLoadReliefRampDuration;
+    if (b > t && b <= t_max) times.push_back(b);
   }
 
   void OnBreakTime(double t, Eigen::VectorXd& x) override {
@@ -107,6 +121,7 @@ class Flight3Dof final : public HybridSystem {
     s.dynamic_pressure = e.air.dynamic_pressure;
     s.alpha = e.air.alpha;
     s.beta = e.air.beta;
+    s.q_IB = math::QuaternionFromRotationMatrix(e.R_IB);
     s.thrust = e.thrust;
     s.sensed_axial_acceleration = e.sensed_axial;
     s.heating_rate = HeatingRate(e.air);
@@ -141,6 +156,21 @@ class Flight3Dof final : public HybridSystem {
     return cache_;
   }
 
+  // Ideal load relief: x_B turned toward the air-relative velocity by r of the angle between
+  // them, about their common normal; e.R_IB and e.air (made with the unrelieved attitude)
+  // updated.
+  void Relieve(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v, double r,
+               Evaluation& e) const {
+    if (!(e.air.airspeed > 0.0) || !(r > 0.0)) return;
+    const Eigen::Vector3d u = e.air.v_air_B / e.air.airspeed;
+    const Eigen::Vector3d n(0.0, -u.z(), u.y());  // x_B x u
+    const double sin_angle = n.norm();
+    if (!(sin_angle > 0.0)) return;
+    const double angle = std::atan2(sin_angle, u.x());
+    e.R_IB = e.R_IB * Eigen::AngleAxisd(r * angle, n / sin_angle).toRotationMatrix();
+    e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
+  }
+
   Evaluation Evaluate(double t, const Eigen::VectorXd& x) const {
     Evaluation e;
     e.xdot.setZero();
@@ -149,6 +179,10 @@ class Flight3Dof final : public HybridSystem {
     const double m = x[kMassIndex];
     e.R_IB = modes_.CommandAttitude(t, x);
     e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
+    if (ideal_load_relief_ && t > load_relief_start_ && t <= load_relief_end_) {
+      const double r = std::min(1.0, (t - load_relief_start_) / kLoadReliefRampDuration);
+      Relieve(t, p, v, r, e);
+    }
     const double p_amb = e.air.atmosphere.pressure;
     if (modes_.srm_burning()) {
       for (int k = 0; k < vehicle_.srm().count(); ++k) {
@@ -197,6 +231,9 @@ class Flight3Dof final : public HybridSystem {
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   double quaternion_gain_;
+  bool ideal_load_relief_;
+  double load_relief_start_;  // [s]
+  double load_relief_end_;    // [s]
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
   double staging_threshold_ = 0.0;
   double heating_threshold_ = 0.0;

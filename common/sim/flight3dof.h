@@ -73,6 +73,16 @@ struct FlightOptions {
   std::optional<mission::Stage0Steering> steering;
   //! The stage I burnout aim instead of the mission's. Unset: the mission's.
   std::optional<mission::BurnoutAim> stage1_aim;
+  //! 3-DOF only (Fly6Dof rejects it): ideal load relief, the classical 3-DOF form of the
+  //! paper's "alpha and beta = 0" over load relief. From load_relief_start the attitude is the
+  //! command attitude turned toward the air-relative velocity by the fraction r of the angle
+  //! between them (about their common normal, so the roll stays), r rising from 0 to 1 over
+  //! kLoadReliefRampDuration and 1 until load_relief_end: alpha = beta = 0 from then on. At
+  //! load_relief_end the command is set to the relieved attitude, and the open-loop program
+  //! goes on from there. (The rates of the program inside load relief then act only over the
+  //! ramp; the classical flow turns the relieved attitude into rates afterwards, see
+  //! targeting/classical_controls.h.)
+  bool ideal_load_relief = false;
 };
 
 struct FlightEvent {

@@ -31,8 +31,6 @@ constexpr int kIntegralIndex = 18;          // pseudo integrals, pitch and yaw (
 constexpr int kAttitudeIntegralIndex = 20;  // integral of the attitude error (3)
 constexpr int kStateSize = 23;
 
-// Load relief ramps in over this long after its start and out before its end [s].
-constexpr double kLoadReliefRamp = 5.0;
 // The attitude error the law acts on is limited to this angle (direction kept): a large command
 // change (a guidance hand-over) is then flown at about K_a e_max / K_r (a few deg/s) instead of
 // saturating the TVC into a limit cycle, and the attitude-error integral holds meanwhile.
@@ -129,8 +127,8 @@ class Flight6Dof final : public HybridSystem {
     for (double b : autopilot_breaks_) {
       if (b > t && b <= t_max) times.push_back(b);
     }
-    for (double b : {load_relief_start_, load_relief_start_ + kLoadReliefRamp,
-                     load_relief_end_ - kLoadReliefRamp, load_relief_end_}) {
+    for (double b : {load_relief_start_, load_relief_start_ + kLoadReliefRampDuration,
+                     load_relief_end_ - kLoadReliefRampDuration, load_relief_end_}) {
       if (b > t && b <= t_max) times.push_back(b);
     }
   }
@@ -265,7 +263,7 @@ class Flight6Dof final : public HybridSystem {
     const Eigen::Vector3d rate_error = w - Re * modes_.CommandRate(t, R_cmd);
     const gnc::AutopilotGains gains = autopilot_.At(PhaseOf(modes_), t);
     const double relief =
-        gnc::LoadReliefRamp(t, load_relief_start_, load_relief_end_, kLoadReliefRamp);
+        gnc::LoadReliefRamp(t, load_relief_start_, load_relief_end_, kLoadReliefRampDuration);
     const auto blended = gains.Blend(relief);
     Eigen::Vector3d Ka, Ke, Kr, Kw, Kn, Ki;
     for (int c = 0; c < 3; ++c) {
@@ -358,6 +356,11 @@ FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindPro
   std::string why;
   if (!options.integrator.Validate(&why)) throw std::invalid_argument(why);
   if (options.use_cvodes && !options.cvodes.Validate(&why)) throw std::invalid_argument(why);
+  if (options.ideal_load_relief) {
+    throw std::invalid_argument(
+        "FlightOptions::ideal_load_relief: the 6-DOF flight's load relief is its autopilot's "
+        "(ideal load relief is the classical 3-DOF form)");
+  }
   gnc::AutopilotSchedule designed;
   if (autopilot == nullptr) {
     designed = DesignAutopilot(mission, options);

@@ -48,10 +48,12 @@ void RunFlight(const mission::Mission& mission, const FlightOptions& options, Fl
   if (!failure.empty()) result->message = failure;
   // Without a guidance cutoff (a flight that starved or lost its guidance) the mass where it
   // ended stands for the cutoff mass: the margin is then at most minus the reserve, not minus
-  // the whole burnout mass.
+  // the whole burnout mass; a stage II that starved also owes the propellant its missing speed
+  // would have needed (AscentModes::shortfall_mass).
   result->cutoff_mass =
       flight.modes().cutoff_mass() > 0.0 ? flight.modes().cutoff_mass() : run.x[kMassIndex];
-  result->margin = mission.propellant_margin().Margin(result->cutoff_mass);
+  result->margin =
+      mission.propellant_margin().Margin(result->cutoff_mass) - flight.modes().shortfall_mass();
 }
 
 }  // namespace titan::sim

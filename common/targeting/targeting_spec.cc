@@ -121,7 +121,11 @@ const char* ConstraintQuantityName(ConstraintQuantity quantity) {
   return "unknown";
 }
 
-TargetingSpec LoadTargetingSpec(const mission::Mission& mission) {
+const char* TargetingFormName(TargetingForm form) {
+  return form == TargetingForm::kLoads ? "loads" : "classical";
+}
+
+TargetingSpec LoadTargetingSpec(const mission::Mission& mission, TargetingForm form) {
   const std::string path = mission.directory().empty() ? std::string("mission.json")
                                                        : mission.directory() + "/mission.json";
   const util::Json document = util::Json::ReadFile(path);
@@ -134,6 +138,7 @@ TargetingSpec LoadTargetingSpec(const mission::Mission& mission) {
   const JsonReader t = root.Object("targeting");
   t.RejectUnknownFields({"controls", "constraints", "ks_rho"});
   TargetingSpec spec;
+  spec.form = form;
   spec.ks_rho = t.Has("ks_rho") ? t.PositiveNumber("ks_rho") : spec.ks_rho;
   std::set<std::string> names;
   const auto controls = t.Array("controls");
@@ -189,7 +194,8 @@ TargetingSpec LoadTargetingSpec(const mission::Mission& mission) {
                               std::to_string(constraints.size()));
   }
   for (const auto& c : constraints) {
-    c.RejectUnknownFields({"name", "quantity", "unit", "lower", "upper", "equals", "tolerance"});
+    c.RejectUnknownFields(
+        {"name", "quantity", "unit", "lower", "upper", "equals", "window", "tolerance"});
     ConstraintDefinition d;
     d.name = c.String("name");
     if (d.name.empty()) c.Fail("name", "must not be empty");
@@ -228,7 +234,16 @@ TargetingSpec LoadTargetingSpec(const mission::Mission& mission) {
       } else {
         d.lower = d.upper = InUnit(c, "equals", d.unit, kind->unit, kind->dimensionless);
       }
+      if (c.Has("window")) {
+        // equals +- window: the accuracy the mission accepts instead of an equality.
+        const double w = InUnit(c, "window", d.unit, kind->unit, kind->dimensionless);
+        if (!(w > 0.0)) c.Fail("window", "must be > 0, got " + util::Str(c.Number("window")));
+        const double centre = d.lower;
+        d.lower = centre - w;
+        d.upper = centre + w;
+      }
     } else {
+      if (c.Has("window")) c.Fail("window", "a window goes with equals (equals +- window)");
       d.lower = c.Has("lower") ? InUnit(c, "lower", d.unit, kind->unit, kind->dimensionless) : -inf;
       d.upper = c.Has("upper") ? InUnit(c, "upper", d.unit, kind->unit, kind->dimensionless) : inf;
       if (!c.Has("lower") && !c.Has("upper")) {
@@ -240,7 +255,9 @@ TargetingSpec LoadTargetingSpec(const mission::Mission& mission) {
     }
     d.tolerance = InUnit(c, "tolerance", d.unit, kind->unit, kind->dimensionless);
     if (!(d.tolerance > 0.0)) c.Fail("tolerance", "must be > 0");
-    spec.constraints.push_back(d);
+    const bool load =
+        d.quantity == ConstraintQuantity::kQAlpha || d.quantity == ConstraintQuantity::kQBeta;
+    if (form == TargetingForm::kLoads || !load) spec.constraints.push_back(d);
   }
   // The mission's own controls must lie inside their bounds (they are the default seed).
   const auto x = MissionControlValues(mission, spec);

@@ -6,6 +6,16 @@
 // separation, the park orbit at POI) with their bounds and tolerances. The objective is the
 // stage II propellant margin, maximised.
 //
+// The park-orbit constraints are windows ("equals": "park_orbit" with a "window"): the
+// closed-loop guidance nulls the orbit errors itself, so what is left of them is its cutoff
+// residual, flat in the controls between small jumps where a control moves a guidance cycle or
+// the cutoff across a step (measured on the bundled 3-DOF flight, pitch_rate_2 in steps of
+// 2e-4 deg/s: the node stays at 30.286754 deg, then jumps to 30.286933 deg; the semi-major axis
+// error moves 4e-4 m per step, then jumps by 0.09 m). A central difference of 1e-7 deg/s across
+// such a jump is 1e5 times the slope beside it, and as equalities those rows are little else.
+// As windows wider than the residual they are met and inactive while the guidance reaches the
+// orbit, and bind only when it cannot.
+//
 // Controls and constraints are in SI inside (rad/s, rad/s^2, m, m/s, Pa, Pa rad, rad, -); each
 // keeps the unit it was written in for reports.
 
@@ -67,6 +77,16 @@ struct ConstraintDefinition {
   double unit_factor = 1.0;
 };
 
+//! Which form of load limit the problem has. kLoads: the constraints as listed (q-alpha and
+//! q-beta over load relief, the paper's 6-DOF form). kClassical: the classical 3-DOF form, the
+//! paper's "alpha and beta = 0" over load relief: the q_alpha and q_beta constraints are left
+//! out, and the 3-DOF flight flies alpha = beta = 0 over load relief by construction
+//! (FlightOptions::ideal_load_relief, set by TrajectoryProblem); the other constraints stay.
+enum class TargetingForm { kLoads, kClassical };
+
+//! "loads" or "classical".
+const char* TargetingFormName(TargetingForm form);
+
 struct TargetingSpec {
   std::vector<ControlDefinition> controls;
   std::vector<ConstraintDefinition> constraints;
@@ -75,6 +95,7 @@ struct TargetingSpec {
   //! max + ln(sum exp(rho (s_i - max))) / rho, which bounds the maximum from above by at most
   //! ln(N) / rho and is smooth where peaks tie.
   double ks_rho = 100.0;
+  TargetingForm form = TargetingForm::kLoads;  //!< the form it was loaded in
 };
 
 //! The targeting section of the mission file `mission_dir`/mission.json. Throws
@@ -82,7 +103,8 @@ struct TargetingSpec {
 //! a segment that the mission does not have, reversed bounds, a control whose mission value
 //! lies outside its bounds, a non-positive scale or tolerance, a duplicate name, more than 50
 //! controls or 22 constraints.
-TargetingSpec LoadTargetingSpec(const mission::Mission& mission);
+TargetingSpec LoadTargetingSpec(const mission::Mission& mission,
+                                TargetingForm form = TargetingForm::kLoads);
 
 //! The control vector of a mission (SI, in spec order) as its data stand.
 std::vector<double> MissionControlValues(const mission::Mission& mission,

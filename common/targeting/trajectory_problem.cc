@@ -137,6 +137,9 @@ sim::FlightResult TrajectoryProblem::Fly(const Eigen::VectorXd& x) const {
   ApplyControls(spec_, std::vector<double>(x.data(), x.data() + x.size()), &steering, &aim);
   options.steering = steering;
   options.stage1_aim = aim;
+  // The classical form flies alpha = beta = 0 over load relief in 3-DOF (targeting_spec.h).
+  options.ideal_load_relief =
+      spec_.form == TargetingForm::kClassical && model_ == FlightModel::k3Dof;
   return model_ == FlightModel::k6Dof ? sim::Fly6Dof(mission_, wind_, options, true, autopilot_)
                                       : sim::Fly3Dof(mission_, wind_, options, true);
 }

@@ -93,8 +93,10 @@ def optimize(*args):
     return json.loads(run.stdout), run.stderr.count("iteration ")
 
 
-opt_calm, _ = optimize()
-opt_severe, _ = optimize("--wind", "data/winds/severe.csv")
+run6 = subprocess.run([top, "table6", "--json", "--threads", "2"], capture_output=True, text=True)
+if not run6.stdout:
+    sys.exit("titan-top table6 failed: %s" % run6.stderr)
+table6 = json.loads(run6.stdout)
 
 # Stage 0 pitch-program scan (see "Not calibrated"): edited copies of the bundled mission.
 # Kick over 10-25 s, then per segment (25-55, 55-85, 85-131 s) rate [deg/s] and angular
@@ -157,6 +159,49 @@ paper = [
     ("stage2_shutdown", "Stage II shutdown", 531.005),
     ("upper_stage_separation", "Stage II-upper-stage separation", 540.095),
 ]
+
+def table6_section(t):
+    """The Table 6 section from `titan-top table6 --json`."""
+    rows = {r["key"]: r for r in t["rows"]}
+
+    def fig(v):
+        return "-" if v is None else "%.1f" % v
+
+    out = ["", "## Table 6: optimisation performance", "",
+           "`titan-top table6` (severe wind for the windy column; SQP, central differences with",
+           "steps of 1e-6 of each control's scale, 2 threads; %.0f s in all on this machine)." % t["wall_s"],
+           "Stage II propellant margin, lb; every figure is a **check** (nothing was tuned to it):", "",
+           "| method | no winds | paper | with winds | paper |", "|---|---|---|---|---|"]
+    for r in t["rows"]:
+        out.append("| %s | %.1f | %s | %.1f | %s |" % (r["name"], r["calm"]["margin_lb"], fig(r["paper_calm_lb"]),
+                                                       r["wind"]["margin_lb"], fig(r["paper_wind_lb"])))
+    out.append("| Six-DOF TOP, NAVE partials | (not yet) | 2145.2 | (not yet) | N/A |")
+    out += ["", "How each ran, and every method's controls flown in 6-DOF against the mission's",
+            "constraints (the q-alpha and q-beta limits included; the classical rows are optimised",
+            "without them). \"95 %%\" is the first iteration whose margin is within 5 %% of the gain",
+            "from the seed to the result:", "",
+            "| method | wind | termination | iterations | trajectories | wall, s | 95 % of the gain at | 6-DOF margin, lb | constraints in 6-DOF |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for r in t["rows"]:
+        for col, label in (("calm", "none"), ("wind", "severe")):
+            c = r[col]
+            unmet = ", ".join("%s %.4g (limit %.4g %s)" % (k["name"], k["value"], k.get("upper", k.get("lower", 0.0)), k["unit"])
+                              for k in c["constraints_6dof"] if not k["satisfied"]) or "all met"
+            if not c["judged_in_6dof"]:
+                unmet = "(flown in 6-DOF as the next row)"
+            at95 = "-" if c["iteration_95_margin"] < 0 or c["iterations"] == 0 else "%d (%.0f %%)" % (
+                c["iteration_95_margin"], 100.0 * c["iteration_95_margin"] / c["iterations"])
+            out.append("| %s | %s | %s | %d | %d | %.1f | %s | %s | %s |" % (
+                r["name"], label, c["termination"], c["iterations"], c["evaluations"], c["wall_s"], at95,
+                "%.1f" % c["margin_6dof_lb"] if c["judged_in_6dof"] else "-", unmet))
+    fits = t["classical_fit"]
+    out += ["", "The classical flow's transformation (3-DOF attitude into open-loop rates, fitted by",
+            "least squares over segments 2-4): largest residual %.2f deg in pitch and %.2f deg in yaw"
+            % (fits[0]["max_pitch_error_deg"], fits[0]["max_yaw_error_deg"]),
+            "with no wind, %.2f deg and %.2f deg in the severe wind (%d and %d values clamped to their bounds)."
+            % (fits[1]["max_pitch_error_deg"], fits[1]["max_yaw_error_deg"], fits[0]["clamped"], fits[1]["clamped"])]
+    return out, rows
+
 kinds = {
     "stage0_staging": "calibration (SRM tail-off, masses)",
     "stage1_shutdown": "calibration (stage I load and flow)",
@@ -196,7 +241,7 @@ L += ["", "## Table 5: conditions at POI (upper-stage separation)", "",
       poi_row("inclination, deg", "28.62", "28.62", "inclination_deg", "%.3f", "guidance aim"),
       poi_row("argument of perigee, deg", "84.20", "83.98", "arg_perigee_deg", "%.3f", "calibration on 3-DOF (cutoff true anomaly 16.2 deg); 6-DOF a check"),
       poi_row("longitude of ascending node, deg", "30.29", "30.50", "raan_deg", "%.3f", "guidance aim"),
-      "", "## Table 6: stage II propellant margin (so far: the bundled controls, no optimisation)", "",
+      "", "## The bundled controls: margin and loads", "",
       "| case | paper | 6-DOF | 3-DOF | kind |", "|---|---|---|---|---|",
       "| no winds | about 2,100 lb | %.1f lb | %.1f lb | calibration on 3-DOF (payload 15,700 kg); 6-DOF a check |" % (c6["margin_lb"], c["margin_lb"]),
       "| severe wind, same controls | - | %.1f lb | %.1f lb | check |" % (w6["margin_lb"], w["margin_lb"]),
@@ -209,25 +254,10 @@ L += ["", "## Table 5: conditions at POI (upper-stage separation)", "",
       "| severe, 3-DOF | %.1f | %.0f | %.0f | - | - |" % (w["max_q_psf"], w["max_qalpha_psf_deg"], w["max_qbeta_psf_deg"]),
       "", "max alpha is over the whole flight after 10 s: the largest values come in stages I and II,",
       "where q is zero and the angle is meaningless for loads.",
-      "", "### Optimisation, first results (6-DOF, central differences)", "",
-      "`titan-top optimize` (SQP over the 14 bundled controls, 9 constraints; 2 threads):", "",
-      "| case | termination | iterations | trajectories | wall, s | margin, lb | constraints not met |",
-      "|---|---|---|---|---|---|---|"]
-for label, o in (("calm", opt_calm), ("severe wind", opt_severe)):
-    unmet = ", ".join("%s %.4g (limit %.4g %s)" % (c["name"], c["value"], c.get("upper", c.get("lower", 0.0)), c["unit"])
-                      for c in o["constraints"] if not c["satisfied"]) or "none"
-    L.append("| %s | %s | %d | %d | %.1f | %.1f | %s |" % (label, o["termination"], o["iterations"], o["evaluations"], o["wall_s"], o["margin_lb"], unmet))
-L += ["",
-      "Not yet the paper's Table 6. The calm seed (the bundled controls) breaks the max-q limit;",
-      "SQP restores it and stops at a feasible point, but its iterates oscillate between",
-      "near-feasible points of higher margin and feasible ones of lower margin, and the converged",
-      "margin depends on the finite-difference step (measured: %.0f lb with steps of 1e-6 of each" % opt_calm["margin_lb"],
-      "control's scale; a step of 1e-4 ended infeasible). In the severe wind the optimiser does not",
-      "yet bring q-alpha under its limit. The constraint Jacobian's condition number at the seed",
-      "(%s raw, %s scaled in the calm case) points at the scaling; the 3-DOF baseline, the"
-      % tuple("%.3g" % v if v is not None else "infinite" for v in (opt_calm["condition_before"], opt_calm["condition_after"])),
-      "classical alpha/beta constraints and the table follow. Wall times are those of a",
-      "machine busy with other work (the same calm run took 9 s on a quieter one).",
+      ]
+table6_lines, table6_rows = table6_section(table6)
+L += table6_lines
+L += [
       "", "## 6-DOF minus 3-DOF (same controls, calm)", "",
       "| quantity | 6-DOF | 3-DOF | difference |", "|---|---|---|---|",
       "| margin, lb | %.2f | %.2f | %.2f |" % (c6["margin_lb"], c["margin_lb"], c6["margin_lb"] - c["margin_lb"]),

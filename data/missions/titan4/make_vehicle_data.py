@@ -636,7 +636,12 @@ def mission_json(d):
 # The targeting problem (the paper's Table 1): controls with their unit, scale and bounds;
 # constraints with bounds and tolerances. Load limits: ASSUMPTIONS set so that they are active
 # in the severe wind (bundled controls, 6-DOF: max q 704 psf calm 739, q-alpha 3349 psf deg,
-# q-beta 1514 psf deg), as the optimiser must show it meets them.
+# q-beta 1514 psf deg), as the optimiser must show it meets them. Park-orbit windows:
+# ASSUMPTIONS, the insertion accuracy accepted, each at least three times the largest cutoff
+# residual of the guidance measured on the bundled mission (6-DOF and 3-DOF, calm and severe,
+# mission controls and optima: semi-major axis 22 m, e cos/sin omega 2.8e-5, inclination
+# 6e-4 deg, node 3.8e-3 deg), so that they hold while the guidance reaches the orbit
+# (common/targeting/targeting_spec.h says why they are windows).
 MAX_Q_PSF = 730.0
 MAX_Q_ALPHA_PSF_DEG = 3300.0
 MAX_Q_BETA_PSF_DEG = 1450.0
@@ -671,15 +676,15 @@ def targeting():
          "lower": -MAX_ALPHA_AT_SRM_SEPARATION_DEG, "upper": MAX_ALPHA_AT_SRM_SEPARATION_DEG,
          "tolerance": 0.01},
         {"name": "poi_semi_major_axis", "quantity": "semi_major_axis", "unit": "km",
-         "equals": "park_orbit", "tolerance": 0.1},
+         "equals": "park_orbit", "window": 0.1, "tolerance": 0.01},
         {"name": "poi_e_cos_arg_perigee", "quantity": "e_cos_arg_perigee", "equals": "park_orbit",
-         "tolerance": 1e-4},
+         "window": 1e-4, "tolerance": 1e-5},
         {"name": "poi_e_sin_arg_perigee", "quantity": "e_sin_arg_perigee", "equals": "park_orbit",
-         "tolerance": 1e-4},
+         "window": 1e-4, "tolerance": 1e-5},
         {"name": "poi_inclination", "quantity": "inclination", "unit": "deg",
-         "equals": "park_orbit", "tolerance": 0.01},
+         "equals": "park_orbit", "window": 0.01, "tolerance": 0.001},
         {"name": "poi_node", "quantity": "node", "unit": "deg", "equals": "park_orbit",
-         "tolerance": 0.05},
+         "window": 0.02, "tolerance": 0.002},
     ]
     return {"ks_rho": 100.0, "controls": controls, "constraints": constraints}
 

@@ -3,15 +3,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "common/environment/wgs84.h"
 #include "common/math/orbital_elements.h"
 #include "common/mission/mission.h"
 #include "common/mission/wind_file.h"
+#include "common/sim/flight6dof.h"
 #include "tests/unit/sim/bundled_mission.h"
 
 namespace titan::sim {
@@ -140,6 +143,54 @@ TEST(Flight3Dof, DeterministicAndTheWindChangesTheLoads) {
   // so q-alpha and q-beta, grow.
   EXPECT_GT(w.max_q_alpha + w.max_q_beta, 1.5 * (a.max_q_alpha + a.max_q_beta));
   EXPECT_NE(w.margin, a.margin);
+}
+
+// The classical form's ideal load relief: alpha = beta = 0 once the ramp is full (30-85 s), the
+// attitude the command's before load relief, and no jump after it: the program goes on from the
+// relieved attitude at 85 s.
+TEST(Flight3Dof, IdealLoadReliefFliesZeroAlphaAndBetaOverLoadRelief) {
+  const auto severe = Wind("severe");
+  FlightOptions ideal;
+  ideal.ideal_load_relief = true;
+  const auto plain = Fly3Dof(Titan4(), &severe, {}, true);
+  const auto relieved = Fly3Dof(Titan4(), &severe, ideal, true);
+  // (With the mission's rates after 85 s, the program continued from the wind-relieved attitude
+  // lofts the flight and stage II runs short: the classical optimisation reshapes it.)
+  ASSERT_TRUE(plain.completed) << plain.message;
+  ASSERT_FALSE(relieved.history.empty());
+  ASSERT_GT(relieved.history.back().t, 300.0) << relieved.message;
+  double max_full = 0.0;  // |alpha| + |beta| while r = 1
+  double max_plain = 0.0;
+  double max_ramp = 0.0;  // inside the ramp
+  double just_after = 1.0;
+  int before = 0;
+  for (const auto& s : relieved.history) {
+    const double a = std::abs(s.alpha) + std::abs(s.beta);
+    if (s.t >= 30.0 && s.t <= 85.0) max_full = std::max(max_full, a);
+    if (s.t > 25.0 && s.t < 30.0) max_ramp = std::max(max_ramp, a);
+    if (s.t > 85.0 && just_after == 1.0) just_after = a;
+  }
+  for (const auto& s : plain.history) {
+    if (s.t >= 30.0 && s.t <= 80.0) {
+      max_plain = std::max(max_plain, std::abs(s.alpha) + std::abs(s.beta));
+    }
+  }
+  for (std::size_t k = 0; k < plain.history.size() && plain.history[k].t < 25.0; ++k) {
+    ASSERT_LT(k, relieved.history.size());
+    EXPECT_EQ(plain.history[k].alpha, relieved.history[k].alpha) << plain.history[k].t;
+    ++before;
+  }
+  EXPECT_GT(before, 40);
+  EXPECT_LT(max_full, 1e-9);
+  EXPECT_GT(max_plain, 3.0 * kDeg);  // the severe wind's angles without relief
+  EXPECT_GT(max_ramp, 0.1 * kDeg);   // the ramp blends, it does not jump
+  // One step after 85 s the program's rate against the turn of the flight path has moved the
+  // angles by under 0.1 deg (measured 0.03 deg); a swing back to the command would be degrees.
+  EXPECT_LT(just_after, 0.1 * kDeg);
+  // No relief in 6-DOF: its autopilot does it.
+  EXPECT_THAT([&] { (void)Fly6Dof(Titan4(), &severe, ideal, false, &Autopilot()); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("FlightOptions::ideal_load_relief")));
 }
 
 // Third-order convergence. The closed-loop guidance steers every flight to the same orbit, so the
