@@ -1,6 +1,7 @@
 // titan-client cancel REQUEST_ID: asks the servers to cancel a request and reports its answer.
-// A queued request is removed and answered CANCELLED; a running simulation is not interrupted
-// (it finishes and its result stands).
+// A queued request is removed and answered CANCELLED; a running optimisation stops within about
+// one trajectory and is answered CANCELLED with its best point; a running simulation is not
+// interrupted (it finishes and its result stands).
 
 #include <chrono>
 #include <cstdio>
@@ -80,7 +81,7 @@ int RunCancel(const util::CommandLine& cl) {
     }
   }
   std::cerr << "titan-client: no answer for " << request_id << " within " << timeout_s
-            << " s (unknown request, or running: a running simulation is not interrupted)\n";
+            << " s (unknown request, or a running simulation, which is not interrupted)\n";
   return 3;
 }
 

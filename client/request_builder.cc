@@ -4,11 +4,13 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/mission/wind_file.h"
+#include "common/util/json.h"
 
 namespace titan::client {
 
@@ -62,6 +64,37 @@ std::vector<titan::ControlSeed> ParseSeeds(const std::string& text) {
     seeds.push_back(seed);
   }
   return seeds;
+}
+
+std::vector<titan::ControlSeed> ReadSeedsFile(const std::string& path) {
+  const util::Json doc = util::Json::ReadFile(path);
+  const util::Json* controls = doc.is_object() ? doc.Find("controls") : nullptr;
+  if (controls == nullptr || !controls->is_object()) {
+    throw std::invalid_argument(path + ": expected {\"controls\": {name: value}}");
+  }
+  std::vector<titan::ControlSeed> seeds;
+  for (std::size_t k = 0; k < controls->size(); ++k) {
+    const std::string& name = controls->key(k);
+    const util::Json& v = controls->value(k);
+    if (!v.is_number()) {
+      throw std::invalid_argument(path + ": controls." + name + ": must be a number");
+    }
+    titan::ControlSeed seed;
+    seed.name(name);
+    seed.value(v.AsNumber());
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+std::vector<titan::ControlSeed> SeedsFromArgument(const std::string& argument) {
+  const bool json_name =
+      argument.size() >= 5 && argument.compare(argument.size() - 5, 5, ".json") == 0;
+  std::error_code error;
+  if (json_name || (!argument.empty() && std::filesystem::is_regular_file(argument, error))) {
+    return ReadSeedsFile(argument);
+  }
+  return ParseSeeds(argument);
 }
 
 }  // namespace titan::client

@@ -1,5 +1,6 @@
 #include "client/result_report.h"
 
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -68,13 +69,15 @@ util::Json ResultJson(const titan::Result& r, const ClientTimings& timings) {
     util::Json cj = util::Json::Object();
     cj["name"] = c.name();
     cj["value"] = c.value();
-    cj["lower"] = c.lower();
-    cj["upper"] = c.upper();
+    // JSON has no infinity: a one-sided constraint has no lower or no upper.
+    if (std::isfinite(c.lower())) cj["lower"] = c.lower();
+    if (std::isfinite(c.upper())) cj["upper"] = c.upper();
     cj["satisfied"] = c.satisfied();
     constraints.push_back(std::move(cj));
   }
   j["constraints"] = std::move(constraints);
   j["objective"] = r.objective();
+  if (!r.controls().empty()) j["objective_lb"] = r.objective() / kLb;
   j["iterations"] = r.iterations();
   j["evaluations"] = r.evaluations();
   util::Json t = util::Json::Object();
@@ -110,6 +113,33 @@ void PrintReport(const titan::Result& r, std::FILE* out) {
   std::fprintf(out, "Request %s on server %s: %s%s%s\n", r.request_id().c_str(),
                r.server_id().c_str(), r.status().c_str(), r.message().empty() ? "" : ": ",
                r.message().c_str());
+  if (!r.controls().empty()) {
+    std::fprintf(out, "\n%-26s %14s   (the mission file's units)\n", "control", "value");
+    for (const auto& c : r.controls()) {
+      std::fprintf(out, "%-26s %14.8g\n", c.name().c_str(), c.value());
+    }
+  }
+  if (!r.constraints().empty()) {
+    int violated = 0;
+    for (const auto& c : r.constraints()) violated += c.satisfied() ? 0 : 1;
+    std::fprintf(out, "\n%-26s %14s %14s %14s  %s\n", "constraint", "value", "lower", "upper",
+                 "met");
+    for (const auto& c : r.constraints()) {
+      std::fprintf(out, "%-26s %14.8g %14.8g %14.8g  %s\n", c.name().c_str(), c.value(), c.lower(),
+                   c.upper(), c.satisfied() ? "yes" : "NO");
+    }
+    if (violated == 0) {
+      std::fprintf(out, "all %zu constraints met\n", r.constraints().size());
+    } else {
+      std::fprintf(out, "%d of %zu constraints violated\n", violated, r.constraints().size());
+    }
+  }
+  if (!r.controls().empty()) {
+    std::fprintf(out,
+                 "\nObjective (stage II propellant margin) %.1f lb after %d iterations, %d "
+                 "trajectories\n",
+                 r.objective() / kLb, r.iterations(), r.evaluations());
+  }
   if (!r.has_flight()) return;
   std::fprintf(out, "\n%-26s %10s\n", "event", "time_s");
   for (const auto& e : r.events())

@@ -1,5 +1,6 @@
 // titan-client simulate / optimize: sends one targeting request to the least loaded server (or
-// --server), shows its progress and reports its result.
+// --server), shows its progress (for an optimisation: iteration, margin, violation, time after
+// every iteration) and reports its result.
 
 #include <unistd.h>
 
@@ -50,18 +51,20 @@ util::Json ProgressJson(const titan::Progress& p, double received_s) {
   return j;
 }
 
-std::string ProgressLine(const titan::Progress& p) {
+constexpr double kLb = 0.45359237;
+
+std::string ProgressLine(const titan::Progress& p, bool optimize) {
   char line[256];
   if (p.state() == "QUEUED") {
     std::snprintf(line, sizeof(line), "%s on %s: QUEUED, position %d, %.1f s",
                   p.request_id().c_str(), p.server_id().c_str(), p.queue_position(), p.elapsed_s());
-  } else if (p.iteration() > 0) {
+  } else if (optimize && p.state() == "RUNNING" && p.evaluations() > 0) {
+    // An iteration report: the objective is the stage II propellant margin [kg].
     std::snprintf(line, sizeof(line),
-                  "%s on %s: %s, iteration %d, objective %.6g, violation %.3g, step %.3g, %d "
+                  "%s on %s: iteration %d, margin %.1f lb, max violation %.3g, step %.3g, %d "
                   "evaluations, %.1f s",
-                  p.request_id().c_str(), p.server_id().c_str(), p.state().c_str(), p.iteration(),
-                  p.objective(), p.max_constraint_violation(), p.step_norm(), p.evaluations(),
-                  p.elapsed_s());
+                  p.request_id().c_str(), p.server_id().c_str(), p.iteration(), p.objective() / kLb,
+                  p.max_constraint_violation(), p.step_norm(), p.evaluations(), p.elapsed_s());
   } else {
     std::snprintf(line, sizeof(line), "%s on %s: %s, %d evaluation(s), %.1f s",
                   p.request_id().c_str(), p.server_id().c_str(), p.state().c_str(), p.evaluations(),
@@ -98,19 +101,25 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   }
   request.mission(mission);
   request.wind(WindRowsFromFile(cl.GetString("wind", "")));
-  request.seeds(ParseSeeds(cl.GetString("seeds", "")));
+  request.seeds(SeedsFromArgument(cl.GetString("seeds", "")));
   titan::RequestOptions options;
   options.model(cl.GetString("model", "6dof"));
-  options.gradient_method(optimize ? cl.GetString("gradient", "nave") : "");
+  options.gradient_method(optimize ? cl.GetString("gradients", "central") : "");
   options.simulate_only(!optimize);
-  options.max_iterations(static_cast<int32_t>(cl.GetInt("max-iterations", optimize ? 50 : 0)));
+  const long max_iterations = cl.GetInt("max-iterations", 0);
+  if (max_iterations < 0 || max_iterations > 1000000) {
+    throw std::invalid_argument("option --max-iterations: outside 0..1000000");
+  }
+  options.max_iterations(static_cast<int32_t>(max_iterations));
   options.max_time_s(cl.GetDouble("max-time", 0.0));
-  options.tolerance(cl.GetDouble("tolerance", optimize ? 1e-6 : 0.0));
+  options.tolerance(cl.GetDouble("tolerance", 0.0));
   options.history_interval_s(cl.GetDouble("history-interval", 0.0));
   if (!(options.history_interval_s() >= 0.0)) {
     throw std::invalid_argument("option --history-interval: must be >= 0");
   }
-  options.cancel_on_disconnect(false);
+  // An optimisation runs for minutes: when this client goes away (killed, or a second
+  // interrupt) the server stops it. A simulation takes milliseconds and just finishes.
+  options.cancel_on_disconnect(optimize);
   request.options(options);
 
   const auto start = Clock::now();
@@ -146,9 +155,9 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   if (tty) std::fprintf(stderr, "%s sent to %s", request.request_id().c_str(), server_id.c_str());
   const auto sent = Clock::now();
   std::string last_line;  // the terminal line, redrawn with the time waited
-  auto show = [tty, &last_line](const titan::Progress& progress, double received) {
+  auto show = [tty, optimize, &last_line](const titan::Progress& progress, double received) {
     if (tty) {
-      last_line = ProgressLine(progress);
+      last_line = ProgressLine(progress, optimize);
       std::fprintf(stderr, "\r\033[K%s", last_line.c_str());
     } else {
       std::fprintf(stderr, "%s\n", ProgressJson(progress, received).Dump(0).c_str());
@@ -175,10 +184,10 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
     if (g_interrupts > 0 && !cancel_sent) {
       session.Cancel();
       cancel_sent = true;
-      std::fprintf(stderr,
-                   "%scancel of %s sent (a running simulation finishes; interrupt again to stop "
-                   "waiting)\n",
-                   tty ? "\n" : "", request.request_id().c_str());
+      std::fprintf(stderr, "%scancel of %s sent (%s; interrupt again to stop waiting)\n",
+                   tty ? "\n" : "", request.request_id().c_str(),
+                   optimize ? "a running optimisation stops at its next trajectory"
+                            : "a running simulation finishes");
     }
     if (g_interrupts > 1) return 4;
     if (wait_s > 0.0 && Since(sent) >= wait_s) {

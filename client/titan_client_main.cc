@@ -21,17 +21,23 @@ constexpr const char* kUsage =
     "  simulate     fly a mission on the least loaded server (or --server) with a wind file:\n"
     "               progress while it runs, then the events, injection conditions, margin and\n"
     "               loads (--json: the result as JSON; --out FILE: the full result JSON)\n"
-    "  optimize     send an optimisation request (--seeds NAME=VALUE,...)\n"
-    "  cancel ID    cancel a request: a queued one is removed and answered CANCELLED; a\n"
-    "               running simulation finishes\n"
+    "  optimize     maximise the stage II propellant margin of a mission over its targeting\n"
+    "               controls on a server (SQP, finite differences): progress per iteration\n"
+    "               (iteration, margin, violation, time), then the controls, the constraints\n"
+    "               met or violated, events, injection conditions and margin; --seeds FILE.json\n"
+    "               ({\"controls\": {name: value}}, titan-top's format) or NAME=VALUE,...\n"
+    "  cancel ID    cancel a request: a queued one is removed and answered CANCELLED, a\n"
+    "               running optimisation stops (CANCELLED); a running simulation finishes\n"
     "  latency      time --count simulate round trips from one participant and print the\n"
     "               service's overhead (round trip minus the server's computation) and the\n"
-    "               time to the first progress message\n"
+    "               time to the first progress message (--optimize: optimisation requests,\n"
+    "               with the time to the first iteration's progress)\n"
     "\n"
     "Wind files (--wind): the project's CSV (data/winds/*.csv) or a University of Wyoming\n"
     "TEXT:LIST upper-air sounding, detected by content (docs/protocol.md). No --wind: calm.\n"
     "Progress goes to stderr: a line redrawn in place on a terminal, else one JSON object per\n"
-    "line. Interrupting a waiting simulate sends a cancel.\n"
+    "line. Interrupting a waiting simulate or optimize sends a cancel (an optimisation stops;\n"
+    "an optimisation is also cancelled when its client goes away).\n"
     "\n"
     "Exit codes: 0 converged or simulated (status: a server answered; cancel: cancelled),\n"
     "1 not converged, infeasible or failed, 2 bad input or rejected, 3 no server or a\n"
@@ -57,11 +63,18 @@ int main(int argc, char** argv) {
          {"json", false, "print the result as one JSON object instead of the report", ""},
          {"wait", true, "give up after S seconds without a result (default: wait)", "S"},
          {"count", true, "latency: requests to time (default: 20)", "N"},
-         {"seeds", true, "optimize: control seeds NAME=VALUE,NAME=VALUE", "LIST"},
-         {"max-iterations", true, "optimize: iteration limit (default: 50)", "N"},
+         {"seeds", true,
+          "control seeds: FILE.json {\"controls\": {name: value}} or NAME=VALUE,... (each "
+          "control's unit)",
+          "FILE|LIST"},
+         {"max-iterations", true, "optimize: iteration limit (default: the server's, 50)", "N"},
          {"max-time", true, "optimize: time limit in seconds (default: none)", "S"},
-         {"tolerance", true, "optimize: convergence tolerance (default: 1e-6)", "X"},
-         {"gradient", true, "optimize: nave, forward or central (default: nave)", "NAME"},
+         {"tolerance", true,
+          "optimize: relative change of the margin that ends the solve (default: the "
+          "server's, 1e-8)",
+          "X"},
+         {"gradients", true, "optimize: central or forward differences (default: central)", "NAME"},
+         {"optimize", false, "latency: time optimisation requests (with --max-iterations)", ""},
          {"request-id", true,
           "request id (default: <client id>-1); re-sending an id with the "
           "same --client-id is answered from the existing job",

@@ -3,8 +3,10 @@
 # the release preset, fits the SRM table, starts a titan-server on this machine (loopback DDS,
 # a free domain), flies the mission through it (6-DOF) with the calm and the severe wind and
 # with the bundled upper-air sounding (progress, then the events, injection conditions, margin
-# and loads), lists the server, stops it cleanly, and optimises the calm flight's margin over
-# the mission's targeting controls with the engine command line.
+# and loads), then, the main job, optimises the calm flight's stage II propellant margin over
+# the mission's targeting controls through the service (progress after every iteration, then
+# the controls, constraints, events, injection conditions and margin), lists the server and
+# stops it cleanly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/install-deps.sh
@@ -30,7 +32,7 @@ if [ -z "${TITAN_DDS_DOMAIN:-}" ]; then
 fi
 export TITAN_DDS_DOMAIN="${TITAN_DDS_DOMAIN:?no free DDS domain found}"
 log=$(mktemp)
-"$server_bin" --server-id quickstart --run-for 600 2>"$log" &
+"$server_bin" --server-id quickstart --threads 2 --run-for 1800 2>"$log" &
 server_pid=$!
 cleanup() {
   if [ -n "${server_pid:-}" ]; then kill "$server_pid" 2>/dev/null || true; fi
@@ -57,6 +59,21 @@ echo "== The same flight into the bundled (synthetic) Cape Canaveral winter soun
   --wind data/winds/cape_canaveral_winter_sounding.txt
 
 echo
+echo "== The main job: the stage II propellant margin optimised over the mission's targeting"
+echo "   controls (6-DOF, calm; SQP with central differences on 2 threads of the server) =="
+opt_rc=0
+"$bin/titan-client" optimize --server quickstart --mission titan4 --wind data/winds/calm.csv \
+  || opt_rc=$?
+case "$opt_rc" in
+  0) ;;
+  1) echo "quickstart: the optimisation ended without converging (see its message above)" ;;
+  *)
+    echo "quickstart: titan-client optimize exited $opt_rc" >&2
+    exit 1
+    ;;
+esac
+
+echo
 echo "== titan-client status =="
 "$bin/titan-client" status --timeout 15
 
@@ -72,13 +89,3 @@ if [ "$rc" -ne 0 ]; then
   exit 1
 fi
 echo "titan-server stopped cleanly (exit 0)"
-
-echo
-echo "== Optimising the stage II margin (6-DOF, calm, SQP with central differences; the service"
-echo "   takes optimisation requests once they land there) =="
-opt_rc=0
-"$bin/titan-top" optimize --max-iterations 40 || opt_rc=$?
-if [ "$opt_rc" -eq 2 ]; then
-  echo "quickstart: titan-top optimize rejected its input" >&2
-  exit 1
-fi

@@ -32,6 +32,14 @@ MissionCatalog MissionCatalog::Load(const std::string& directory) {
 void MissionCatalog::Add(const std::string& name, std::shared_ptr<const mission::Mission> mission) {
   autopilots_[name] =
       std::make_shared<const gnc::AutopilotSchedule>(sim::DesignAutopilot(*mission));
+  specs_.erase(name);
+  spec_errors_.erase(name);
+  try {
+    specs_[name] =
+        std::make_shared<const targeting::TargetingSpec>(targeting::LoadTargetingSpec(*mission));
+  } catch (const std::exception& e) {
+    spec_errors_[name] = e.what();
+  }
   missions_[name] = std::move(mission);
 }
 
@@ -39,6 +47,17 @@ std::shared_ptr<const gnc::AutopilotSchedule> MissionCatalog::Autopilot(
     const std::string& name) const {
   const auto it = autopilots_.find(name);
   return it == autopilots_.end() ? nullptr : it->second;
+}
+
+std::shared_ptr<const targeting::TargetingSpec> MissionCatalog::Targeting(
+    const std::string& name) const {
+  const auto it = specs_.find(name);
+  return it == specs_.end() ? nullptr : it->second;
+}
+
+std::string MissionCatalog::TargetingError(const std::string& name) const {
+  const auto it = spec_errors_.find(name);
+  return it == spec_errors_.end() ? "" : it->second;
 }
 
 std::shared_ptr<const mission::Mission> MissionCatalog::Find(const std::string& name) const {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/targeting/solution_table.h"
 #include "common/util/json.h"
 
 namespace titan::server {
@@ -98,27 +99,53 @@ Job ValidateRequest(const titan::TargetingRequest& request, const MissionCatalog
   }
   job.model = o.model();
   job.autopilot = missions.Autopilot(request.mission());
-  if (!o.simulate_only()) {
-    Reject("options.simulate_only is false: optimisation is not available on this server yet");
-  }
-  job.simulate_only = true;
+  job.simulate_only = o.simulate_only();
+  job.spec = missions.Targeting(request.mission());
   const std::string& gradient = o.gradient_method();
   if (!gradient.empty() && gradient != "nave" && gradient != "forward" && gradient != "central") {
     Reject("options.gradient_method: unknown method '" + gradient +
-           "' (expected nave, forward or central)");
+           "' (expected central, forward or empty for central)");
   }
+  if (!job.simulate_only) {
+    if (job.spec == nullptr) {
+      Reject("options.simulate_only is false: mission '" + request.mission() +
+             "' defines no targeting problem, so it can only be simulated (" +
+             missions.TargetingError(request.mission()) + ")");
+    }
+    if (gradient == "nave") {
+      Reject(
+          "options.gradient_method: nave is not available yet (the variational equations are "
+          "not implemented; use central or forward finite differences)");
+    }
+  }
+  job.scheme = gradient == "forward" ? targeting::FiniteDifferenceOptions::kForward
+                                     : targeting::FiniteDifferenceOptions::kCentral;
+  job.gradient_method = gradient == "forward" ? "forward" : "central";
   if (o.max_iterations() < 0) {
     Reject("options.max_iterations: " + std::to_string(o.max_iterations()) + " is negative");
   }
+  job.max_iterations = o.max_iterations() == 0 ? kDefaultMaxIterations : o.max_iterations();
   CheckNonNegative(o.max_time_s(), "options.max_time_s");
+  job.max_time_s = o.max_time_s();
   CheckNonNegative(o.tolerance(), "options.tolerance");
+  job.ftol_rel = o.tolerance() == 0.0 ? kDefaultTolerance : o.tolerance();
   CheckNonNegative(o.history_interval_s(), "options.history_interval_s");
   job.history_interval_s = o.history_interval_s();
+  job.cancel_on_disconnect = o.cancel_on_disconnect();
 
-  for (std::size_t i = 0; i < request.seeds().size(); ++i) {
-    const auto& seed = request.seeds()[i];
-    Reject("seeds[" + std::to_string(i) + "].name: unknown control '" + seed.name() +
-           "' (no controls are defined on this server yet)");
+  if (!request.seeds().empty() && job.spec == nullptr) {
+    Reject("seeds: mission '" + request.mission() +
+           "' defines no targeting problem, so it has no controls to seed (" +
+           missions.TargetingError(request.mission()) + ")");
+  }
+  if (job.spec != nullptr && (!job.simulate_only || !request.seeds().empty())) {
+    std::vector<targeting::NamedControlValue> values;
+    values.reserve(request.seeds().size());
+    for (const auto& seed : request.seeds()) values.push_back({seed.name(), seed.value()});
+    const auto mission_values = targeting::MissionControlValues(*job.mission, *job.spec);
+    Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(
+        mission_values.data(), static_cast<Eigen::Index>(mission_values.size()));
+    job.controls = targeting::ApplyNamedControls(*job.spec, values, std::move(x), "seeds");
   }
 
   auto rows = CheckWind(request.wind());

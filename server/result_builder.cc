@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/math/orbital_elements.h"
+#include "common/targeting/solution_table.h"
 
 namespace titan::server {
 
@@ -93,6 +94,52 @@ titan::Result SimulationResult(const Job& job, const std::string& server_id,
     r.history(std::move(rows));
   }
   return r;
+}
+
+const char* OptimisationStatus(targeting::SolverSummary::Termination termination) {
+  using S = targeting::SolverSummary;
+  switch (termination) {
+    case S::kConverged:
+      return "CONVERGED";
+    case S::kMaxIterations:
+    case S::kMaxTime:
+      return "NOT_CONVERGED";
+    case S::kInfeasible:
+      return "INFEASIBLE";
+    case S::kStopped:
+      return "CANCELLED";
+    case S::kFailure:
+      return "FAILED";
+  }
+  return "FAILED";
+}
+
+void AddSolutionRows(const targeting::TargetingSpec& spec, const Eigen::VectorXd& x,
+                     const Eigen::VectorXd& g, titan::Result* result) {
+  const auto n = static_cast<Eigen::Index>(spec.controls.size());
+  if (x.size() == n) {
+    std::vector<titan::ControlValue> controls;
+    for (const auto& row : targeting::ControlRows(spec, x, x)) {
+      titan::ControlValue c;
+      c.name(row.name);
+      c.value(row.value);
+      controls.push_back(std::move(c));
+    }
+    result->controls(std::move(controls));
+  }
+  if (g.size() == static_cast<Eigen::Index>(spec.constraints.size()) && g.size() > 0) {
+    std::vector<titan::ConstraintValue> constraints;
+    for (const auto& row : targeting::ConstraintRows(spec, g)) {
+      titan::ConstraintValue c;
+      c.name(row.name);
+      c.value(row.value);
+      c.lower(row.lower);
+      c.upper(row.upper);
+      c.satisfied(row.satisfied);
+      constraints.push_back(std::move(c));
+    }
+    result->constraints(std::move(constraints));
+  }
 }
 
 }  // namespace titan::server

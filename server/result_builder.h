@@ -1,9 +1,12 @@
 #pragma once
 // Wire results (titan::Result) from the outcome of a job.
 
+#include <Eigen/Dense>
 #include <string>
 
 #include "common/sim/flight3dof.h"
+#include "common/targeting/solver.h"
+#include "common/targeting/targeting_spec.h"
 #include "server/job.h"
 #include "titan.h"
 
@@ -21,5 +24,18 @@ titan::Result AnswerResult(const std::string& request_id, const std::string& cli
 //! when the interval is positive. Timings are left for the caller.
 titan::Result SimulationResult(const Job& job, const std::string& server_id,
                                const sim::FlightResult& flight);
+
+//! The result status of an optimisation that ended with `termination`: CONVERGED,
+//! NOT_CONVERGED (iteration or time limit), INFEASIBLE, CANCELLED (stopped on request) or
+//! FAILED.
+const char* OptimisationStatus(targeting::SolverSummary::Termination termination);
+
+//! Adds the solution rows of an optimisation to `result`: its controls x (SI, spec order) in the
+//! mission file's units, and, when `g` has one value per constraint (SI, spec order), the
+//! constraints in their units with their bounds (infinite for a one-sided one) and whether each
+//! is met within its tolerance (targeting::ControlRows, ConstraintRows: the rows titan-top
+//! optimize reports). An x of the wrong size adds no controls.
+void AddSolutionRows(const targeting::TargetingSpec& spec, const Eigen::VectorXd& x,
+                     const Eigen::VectorXd& g, titan::Result* result);
 
 }  // namespace titan::server

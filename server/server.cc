@@ -10,8 +10,7 @@
 #include <thread>
 #include <utility>
 
-#include "common/sim/flight3dof.h"
-#include "common/sim/flight6dof.h"
+#include "server/job_runner.h"
 #include "server/request_validation.h"
 #include "server/result_builder.h"
 #include "service/client_filter.h"
@@ -33,6 +32,12 @@ class Server::RequestListener : public dds::DataReaderListener {
     dds::SampleInfo info;
     while (reader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) server_.OnRequest(request, info.sample_identity);
+    }
+  }
+  void on_subscription_matched(dds::DataReader* /*reader*/,
+                               const dds::SubscriptionMatchedStatus& info) override {
+    if (info.current_count_change < 0) {
+      server_.OnWriterGone(eprosima::fastrtps::rtps::iHandle2GUID(info.last_publication_handle));
     }
   }
 
@@ -120,6 +125,12 @@ void Server::Start() {
         << options_.threads << " thread(s) per job; results kept " << options_.result_lifetime_s
         << " s";
   log_.Info(ready.str());
+  for (const auto& name : missions_.Names()) {
+    if (missions_.Targeting(name) == nullptr) {
+      log_.Warn("mission " + name + ": simulations only, optimisation requests are rejected: " +
+                missions_.TargetingError(name));
+    }
+  }
 }
 
 void Server::PublishStatus() {
@@ -164,7 +175,8 @@ void Server::Tick() {
 
 void Server::PublishProgress(const std::string& request_id, const std::string& client_id,
                              const char* state, std::size_t queue_position, long evaluations,
-                             double elapsed_s, const SampleIdentity& related) {
+                             double elapsed_s, const SampleIdentity& related,
+                             const targeting::IterationReport* iteration) {
   titan::Progress p;
   p.request_id(request_id);
   p.client_id(client_id);
@@ -173,6 +185,12 @@ void Server::PublishProgress(const std::string& request_id, const std::string& c
   p.queue_position(static_cast<int32_t>(queue_position));
   p.evaluations(static_cast<int32_t>(evaluations));
   p.elapsed_s(elapsed_s);
+  if (iteration != nullptr) {
+    p.iteration(iteration->iteration);
+    p.objective(iteration->objective);
+    p.max_constraint_violation(iteration->max_violation);
+    p.step_norm(iteration->step_norm);
+  }
   eprosima::fastrtps::rtps::WriteParams wp;
   wp.related_sample_identity(related);
   const std::lock_guard write(write_mutex_);
@@ -208,6 +226,7 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
         return;
       }
       r.request_identity = identity;
+      r.writer = identity.writer_guid();
       const State state = r.state;
       const std::optional<titan::Result> result = r.result;
       const double elapsed = std::chrono::duration<double>(Clock::now() - r.accepted).count();
@@ -271,6 +290,10 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
     r.state = State::kQueued;
     r.accepted = job.accepted;
     r.request_identity = identity;
+    r.stop = job.stop;
+    r.simulate_only = job.simulate_only;
+    r.cancel_on_disconnect = job.cancel_on_disconnect;
+    r.writer = identity.writer_guid();
   }
   std::size_t position = 0;
   {
@@ -284,9 +307,11 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
     if (position > 0) {
       PublishProgress(id, client, "QUEUED", position, 0, 0.0, identity);
       log_.Info("request " + id + " from " + client + ": queued at position " +
-                std::to_string(position) + " (" + request.mission() + ", " +
-                request.options().model() + ", " + std::to_string(request.wind().size()) +
-                " wind rows)");
+                std::to_string(position) + " (" +
+                (request.options().simulate_only() ? "simulate" : "optimize") + ", " +
+                request.mission() + ", " + request.options().model() + ", " +
+                std::to_string(request.wind().size()) + " wind rows, " +
+                std::to_string(request.seeds().size()) + " seeds)");
     }
   }
   if (position == 0) {
@@ -300,24 +325,52 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
 }
 
 void Server::OnCancel(const titan::Cancel& cancel) {
-  const std::string& id = cancel.request_id();
+  CancelRequest(cancel.request_id(), StopReason::kCancel, "cancel from " + cancel.client_id());
+}
+
+void Server::OnWriterGone(const eprosima::fastrtps::rtps::GUID_t& writer) {
+  std::vector<std::string> ids;
+  {
+    const std::lock_guard lock(mutex_);
+    for (const auto& [id, r] : records_) {
+      if (r.state != State::kFinished && r.cancel_on_disconnect && r.writer == writer) {
+        ids.push_back(id);
+      }
+    }
+  }
+  for (const auto& id : ids) {
+    CancelRequest(id, StopReason::kDisconnect, "its client went away");
+  }
+}
+
+void Server::CancelRequest(const std::string& id, StopReason reason, const std::string& who) {
   std::optional<Job> job = queue_.Remove(id);
   if (!job) {
     std::string where = "unknown here";
     {
       const std::lock_guard lock(mutex_);
       if (const auto it = records_.find(id); it != records_.end()) {
-        where = it->second.state == State::kRunning
-                    ? "running; a running simulation is not interrupted, it finishes"
-                    : "already finished";
+        const Record& r = it->second;
+        if (r.state == State::kFinished) {
+          where = "already finished";
+        } else if (r.simulate_only || r.stop == nullptr) {
+          where = "running; a running simulation is not interrupted, it finishes";
+        } else {
+          // Also a job that a worker has just taken (its record not yet RUNNING): the worker's
+          // optimisation sees the request at its first evaluation.
+          where = r.stop->Request(reason) ? "running; the optimisation stops"
+                                          : "running; already asked to stop";
+        }
       }
     }
-    log_.Info("cancel of request " + id + " from " + cancel.client_id() + ": " + where);
+    log_.Info("cancel of request " + id + " (" + who + "): " + where);
     return;
   }
-  log_.Info("request " + id + ": cancelled while queued (cancel from " + cancel.client_id() + ")");
-  titan::Result result =
-      AnswerResult(id, job->client_id, options_.server_id, "CANCELLED", "cancelled while queued");
+  const std::string message = reason == StopReason::kDisconnect
+                                  ? "cancelled while queued: the requesting client went away"
+                                  : "cancelled while queued";
+  log_.Info("request " + id + ": " + message + " (" + who + ")");
+  titan::Result result = AnswerResult(id, job->client_id, options_.server_id, "CANCELLED", message);
   result.model(job->model);
   result.queue_s(Seconds(job->accepted));
   Finish(id, std::move(result));
@@ -384,22 +437,34 @@ void Server::Work() {
     const double queue_s = std::chrono::duration<double>(started - job->accepted).count();
     PublishProgress(job->request_id, job->client_id, "RUNNING", 0, 0, queue_s, related);
     PublishQueuePositions();
-    log_.Info("request " + job->request_id + ": running simulate (" + job->model + ") of mission " +
-              job->mission_name);
     titan::Result result;
-    try {
-      const bool history = job->history_interval_s > 0.0;
-      const auto flight =
-          job->model == "6dof"
-              ? sim::Fly6Dof(*job->mission, job->wind.get(), {}, history, job->autopilot.get())
-              : sim::Fly3Dof(*job->mission, job->wind.get(), {}, history);
-      result = SimulationResult(*job, options_.server_id, flight);
-    } catch (const std::exception& e) {
-      result = AnswerResult(job->request_id, job->client_id, options_.server_id, "FAILED",
-                            std::string("the flight threw: ") + e.what());
-      result.model(job->model);
+    if (job->simulate_only) {
+      log_.Info("request " + job->request_id + ": running simulate (" + job->model +
+                ") of mission " + job->mission_name);
+      result = RunSimulation(*job, options_.server_id);
+    } else {
+      std::ostringstream what;
+      what << "request " << job->request_id << ": running optimize (" << job->model << ", "
+           << job->gradient_method << " differences on " << options_.threads
+           << " thread(s), at most " << job->max_iterations << " iterations";
+      if (job->max_time_s > 0.0) what << " and " << job->max_time_s << " s";
+      what << ") of mission " << job->mission_name;
+      log_.Info(what.str());
+      const Job& running = *job;
+      result = RunOptimisation(
+          running, options_.server_id, options_.threads,
+          [this, &running, &related](const targeting::IterationReport& report) {
+            const double elapsed = Seconds(running.accepted);
+            PublishProgress(running.request_id, running.client_id, "RUNNING", 0, report.evaluations,
+                            elapsed, related, &report);
+            std::ostringstream line;
+            line << "request " << running.request_id << ": iteration " << report.iteration
+                 << ", objective " << report.objective << ", max violation " << report.max_violation
+                 << ", " << report.evaluations << " evaluations, " << report.elapsed_s << " s";
+            log_.Info(line.str());
+          });
     }
-    if (options_.min_job_s > 0.0) {
+    if (options_.min_job_s > 0.0 && !job->stop->Requested()) {
       std::this_thread::sleep_until(started +
                                     std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(options_.min_job_s)));
@@ -409,6 +474,10 @@ void Server::Work() {
     std::ostringstream done;
     done << "request " << job->request_id << ": " << result.status() << " in " << result.run_s()
          << " s";
+    if (!job->simulate_only) {
+      done << ", " << result.iterations() << " iterations, " << result.evaluations()
+           << " evaluations";
+    }
     if (result.has_flight()) done << ", margin " << result.margin_kg() << " kg";
     if (!result.message().empty()) done << " (" << result.message() << ")";
     log_.Info(done.str());
@@ -419,7 +488,9 @@ void Server::Work() {
 void Server::Stop() {
   if (!started_ || stopped_) return;
   stopping_ = true;
-  log_.Info("stopping: intake closed, queued jobs cancelled, running jobs finish");
+  log_.Info(
+      "stopping: intake closed, queued jobs cancelled, running optimisations stopped, running "
+      "simulations finish");
   for (Job& job : queue_.Close()) {
     titan::Result result =
         AnswerResult(job.request_id, job.client_id, options_.server_id, "CANCELLED",
@@ -427,6 +498,14 @@ void Server::Stop() {
     result.model(job.model);
     result.queue_s(Seconds(job.accepted));
     Finish(job.request_id, std::move(result));
+  }
+  {
+    const std::lock_guard lock(mutex_);
+    for (auto& [id, r] : records_) {
+      if (r.state != State::kFinished && !r.simulate_only && r.stop != nullptr) {
+        r.stop->Request(StopReason::kShutdown);
+      }
+    }
   }
   for (auto& worker : workers_) worker.join();
   workers_.clear();

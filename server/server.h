@@ -2,8 +2,11 @@
 // The targeting server: DDS intake of requests and cancels, the job queue and its worker
 // threads, progress and results to the requesting client, the status announcement. The
 // request listener only validates and enqueues (or answers at once: REJECTED, a repeated
-// request id); the flights run on the workers. docs/protocol.md describes the protocol.
+// request id); simulations and optimisations run on the workers. A Cancel, the requesting
+// client going away (cancel_on_disconnect) or Stop interrupt a running optimisation.
+// docs/protocol.md describes the protocol.
 
+#include <fastdds/rtps/common/Guid.h>
 #include <fastdds/rtps/common/SampleIdentity.h>
 
 #include <atomic>
@@ -17,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/targeting/solver.h"
 #include "server/job_queue.h"
 #include "server/mission_catalog.h"
 #include "server/server_log.h"
@@ -26,11 +30,13 @@
 namespace titan::server {
 
 struct ServerOptions {
-  std::string server_id;             //!< announced on the status topic; requests must name it
-  std::string version;               //!< announced on the status topic
-  int domain = 0;                    //!< DDS domain id
-  int jobs = 1;                      //!< jobs run at the same time (worker threads)
-  int threads = 1;                   //!< threads per job (parallel evaluations of an optimisation)
+  std::string server_id;  //!< announced on the status topic; requests must name it
+  std::string version;    //!< announced on the status topic
+  int domain = 0;         //!< DDS domain id
+  int jobs = 1;           //!< jobs run at the same time (worker threads)
+  //! threads per job: the finite-difference columns of an optimisation are evaluated on this
+  //! many threads (a simulation uses one); at most jobs x threads threads compute at once
+  int threads = 1;
   double result_lifetime_s = 600.0;  //!< [s] a result instance is unregistered this long after
   //! [s] each job takes at least this long (the worker waits after the flight): a testing aid
   //! that keeps jobs queued long enough to exercise cancel and shutdown
@@ -49,8 +55,9 @@ class Server {
   //! Publishes the status once a second and unregisters results older than their lifetime;
   //! call it often (every 100 ms or so).
   void Tick();
-  //! Stops intake (later requests are REJECTED), answers the queued jobs CANCELLED, lets the
-  //! running ones finish, waits briefly for the results to be acknowledged and disposes the
+  //! Stops intake (later requests are REJECTED), answers the queued jobs CANCELLED, stops the
+  //! running optimisations (answered CANCELLED with their best point), lets the running
+  //! simulations finish, waits briefly for the results to be acknowledged and disposes the
   //! status. Idempotent.
   void Stop();
 
@@ -64,6 +71,10 @@ class Server {
     std::chrono::steady_clock::time_point started{};
     std::chrono::steady_clock::time_point finished{};
     std::optional<titan::Result> result;  //!< once finished
+    std::shared_ptr<JobStop> stop;        //!< shared with the job (accepted jobs)
+    bool simulate_only = true;
+    bool cancel_on_disconnect = false;
+    eprosima::fastrtps::rtps::GUID_t writer;  //!< the client's request writer
   };
 
   class RequestListener;
@@ -72,11 +83,18 @@ class Server {
   void OnRequest(const titan::TargetingRequest& request,
                  const eprosima::fastrtps::rtps::SampleIdentity& identity);
   void OnCancel(const titan::Cancel& cancel);
+  //! A request writer no longer matches (its client went away): its unfinished requests with
+  //! cancel_on_disconnect are cancelled.
+  void OnWriterGone(const eprosima::fastrtps::rtps::GUID_t& writer);
+  //! Cancels request `id`: a queued job is answered CANCELLED at once; a running optimisation
+  //! is asked to stop (it answers CANCELLED); a running simulation finishes. `who` for the log.
+  void CancelRequest(const std::string& id, StopReason reason, const std::string& who);
   void Work();
   void Finish(const std::string& request_id, titan::Result result);
   void PublishProgress(const std::string& request_id, const std::string& client_id,
                        const char* state, std::size_t queue_position, long evaluations,
-                       double elapsed_s, const eprosima::fastrtps::rtps::SampleIdentity& related);
+                       double elapsed_s, const eprosima::fastrtps::rtps::SampleIdentity& related,
+                       const targeting::IterationReport* iteration = nullptr);
   void PublishResult(const titan::Result& result,
                      const eprosima::fastrtps::rtps::SampleIdentity& related);
   void PublishQueuePositions();

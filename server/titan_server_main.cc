@@ -32,11 +32,14 @@ constexpr const char* kUsage =
     "Long-running trajectory targeting server over DDS: loads the missions once, accepts\n"
     "targeting requests (mission, wind profile, control seeds, options) on\n"
     "titan/targeting/request, runs them on worker threads (--jobs at a time, first in first\n"
-    "out) and sends each requesting client its progress and one result. Today it simulates\n"
-    "(6dof or 3dof); optimisation requests are rejected with a message.\n"
+    "out) and sends each requesting client its progress and one result: simulations (6dof\n"
+    "or 3dof) and optimisations of the stage II propellant margin over the mission's\n"
+    "targeting controls (SQP, finite differences on --threads threads, progress after every\n"
+    "iteration; a Cancel stops a running optimisation).\n"
     "DDS settings come from FASTRTPS_DEFAULT_PROFILES_FILE (deploy/dds/loopback.xml keeps all\n"
     "traffic on this machine). On SIGINT or SIGTERM it stops taking requests, answers the\n"
-    "queued ones CANCELLED, lets the running ones finish and exits 0.\n"
+    "queued ones CANCELLED, stops the running optimisations (CANCELLED with their best\n"
+    "point), lets the running simulations finish and exits 0.\n"
     "Exit codes: 0 stopped cleanly, 1 runtime error, 2 bad options or a mission that does\n"
     "not load.\n"
     "\n"
@@ -70,7 +73,8 @@ int main(int argc, char** argv) {
           "DIR"},
          {"domain", true, "DDS domain id, 0..232 (default: $TITAN_DDS_DOMAIN or 0)", "ID"},
          {"jobs", true, "jobs run at the same time, one worker thread each (default: 1)", "N"},
-         {"threads", true, "threads per job for parallel evaluations (default: 1)", "N"},
+         {"threads", true, "threads per job: an optimisation's finite differences (default: 1)",
+          "N"},
          {"server-id", true, "name announced on the status topic (default: host-pid)", "NAME"},
          {"result-lifetime", true, "seconds a result stays available (default: 600)", "S"},
          {"log-level", true, "error, warn, info or debug (default: info)", "LEVEL"},

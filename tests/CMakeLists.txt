@@ -39,6 +39,10 @@ if(TITAN_BUILD_SERVICE)
     set_tests_properties(integration_${name} PROPERTIES LABELS integration TIMEOUT 180
       ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
   endforeach()
+  add_test(NAME integration_optimize
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/optimize_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(integration_optimize PROPERTIES LABELS integration TIMEOUT 400
+    ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
   add_test(NAME titan_server_rejects_bad_mission
            COMMAND titan-server --missions ${PROJECT_SOURCE_DIR}/data/winds --domain 5)
   set_tests_properties(titan_server_rejects_bad_mission PROPERTIES

@@ -2,14 +2,18 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "common/mission/mission.h"
+#include "common/util/json.h"
 
 namespace titan::server {
 namespace {
@@ -26,6 +30,38 @@ const MissionCatalog& Missions() {
     return c;
   }();
   return catalog;
+}
+
+// titan4 as "plain": a copy of the bundled mission whose mission.json has no targeting section.
+const MissionCatalog& MissionsWithoutTargeting() {
+  static const MissionCatalog catalog = [] {
+    namespace fs = std::filesystem;
+    const fs::path dir =
+        fs::temp_directory_path() / ("titan-validation-test-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy(std::string(TITAN_DATA_DIR) + "/missions/titan4", dir / "plain",
+             fs::copy_options::recursive);
+    const util::Json original = util::Json::ReadFile((dir / "plain" / "mission.json").string());
+    util::Json stripped = util::Json::Object();
+    for (std::size_t k = 0; k < original.size(); ++k) {
+      if (original.key(k) != "targeting") stripped[original.key(k)] = original.value(k);
+    }
+    stripped.WriteFile((dir / "plain" / "mission.json").string());
+    MissionCatalog c;
+    c.Add("plain",
+          std::make_shared<const mission::Mission>(mission::LoadMission((dir / "plain").string())));
+    fs::remove_all(dir);
+    return c;
+  }();
+  return catalog;
+}
+
+titan::ControlSeed Seed(const std::string& name, double value) {
+  titan::ControlSeed seed;
+  seed.name(name);
+  seed.value(value);
+  return seed;
 }
 
 titan::WindRow Row(double altitude, double speed, double direction) {
@@ -113,13 +149,93 @@ TEST(RequestValidation, AcceptsBothModelsAndGivesSixDofItsAutopilot) {
   EXPECT_FALSE(job.autopilot->empty());
 }
 
-TEST(RequestValidation, RejectsUnknownModelsAndOptimisationNotAvailableYet) {
+TEST(RequestValidation, RejectsUnknownModels) {
   auto r = GoodRequest();
   r.options().model("2dof");
   EXPECT_THAT(ErrorOf(r), HasSubstr("options.model: unknown model '2dof'"));
-  r = GoodRequest();
+}
+
+TEST(RequestValidation, AcceptsAnOptimisationWithTheDefaultsForZeroOptions) {
+  auto r = GoodRequest();
   r.options().simulate_only(false);
-  EXPECT_THAT(ErrorOf(r), HasSubstr("optimisation is not available on this server yet"));
+  const Job job = ValidateRequest(r, Missions(), kServer);
+  EXPECT_FALSE(job.simulate_only);
+  ASSERT_NE(job.spec, nullptr);
+  EXPECT_EQ(job.spec.get(), Missions().Targeting("titan4").get());  // loaded once, shared
+  EXPECT_EQ(job.max_iterations, kDefaultMaxIterations);
+  EXPECT_EQ(job.max_iterations, 50);
+  EXPECT_EQ(job.max_time_s, 0.0);
+  EXPECT_EQ(job.ftol_rel, kDefaultTolerance);
+  EXPECT_EQ(job.scheme, targeting::FiniteDifferenceOptions::kCentral);
+  EXPECT_EQ(job.gradient_method, "central");
+  // The seed is the mission's own control vector (no seeds sent).
+  const auto mission_values = targeting::MissionControlValues(*job.mission, *job.spec);
+  ASSERT_EQ(job.controls.size(), static_cast<Eigen::Index>(mission_values.size()));
+  for (std::size_t k = 0; k < mission_values.size(); ++k) {
+    EXPECT_EQ(job.controls[static_cast<Eigen::Index>(k)], mission_values[k]) << k;
+  }
+}
+
+TEST(RequestValidation, CarriesTheOptimiserOptionsGiven) {
+  auto r = GoodRequest();
+  r.options().simulate_only(false);
+  r.options().gradient_method("forward");
+  r.options().max_iterations(7);
+  r.options().max_time_s(30.0);
+  r.options().tolerance(1e-5);
+  r.options().cancel_on_disconnect(true);
+  const Job job = ValidateRequest(r, Missions(), kServer);
+  EXPECT_EQ(job.scheme, targeting::FiniteDifferenceOptions::kForward);
+  EXPECT_EQ(job.gradient_method, "forward");
+  EXPECT_EQ(job.max_iterations, 7);
+  EXPECT_EQ(job.max_time_s, 30.0);
+  EXPECT_EQ(job.ftol_rel, 1e-5);
+  EXPECT_TRUE(job.cancel_on_disconnect);
+  r.options().gradient_method("central");
+  EXPECT_EQ(ValidateRequest(r, Missions(), kServer).scheme,
+            targeting::FiniteDifferenceOptions::kCentral);
+}
+
+TEST(RequestValidation, RejectsNaveGradientsForAnOptimisation) {
+  auto r = GoodRequest();
+  r.options().simulate_only(false);
+  r.options().gradient_method("nave");
+  const std::string e = ErrorOf(r);
+  EXPECT_THAT(e, HasSubstr("options.gradient_method: nave is not available yet"));
+  EXPECT_THAT(e, HasSubstr("use central or forward"));
+  // A simulation ignores the gradient method.
+  r.options().simulate_only(true);
+  EXPECT_EQ(ErrorOf(r), "");
+}
+
+TEST(RequestValidation, RejectsAnOptimisationOfAMissionWithoutTargetingNamingIt) {
+  ASSERT_EQ(MissionsWithoutTargeting().Targeting("plain"), nullptr);
+  EXPECT_THAT(MissionsWithoutTargeting().TargetingError("plain"), HasSubstr("targeting"));
+  auto r = GoodRequest();
+  r.mission("plain");
+  r.options().simulate_only(false);
+  std::string e;
+  try {
+    (void)ValidateRequest(r, MissionsWithoutTargeting(), kServer);
+  } catch (const std::invalid_argument& ex) {
+    e = ex.what();
+  }
+  EXPECT_THAT(e, HasSubstr("options.simulate_only is false: mission 'plain' defines no "
+                           "targeting problem"));
+  EXPECT_THAT(e, HasSubstr("mission.json"));  // LoadTargetingSpec's message names the file
+  // Its simulations are served; seeds are not (no controls).
+  r.options().simulate_only(true);
+  const Job job = ValidateRequest(r, MissionsWithoutTargeting(), kServer);
+  EXPECT_EQ(job.spec, nullptr);
+  EXPECT_EQ(job.controls.size(), 0);
+  r.seeds({Seed("roll_rate", 4.0)});
+  e.clear();
+  try {
+    (void)ValidateRequest(r, MissionsWithoutTargeting(), kServer);
+  } catch (const std::invalid_argument& ex) {
+    e = ex.what();
+  }
+  EXPECT_THAT(e, HasSubstr("seeds: mission 'plain' defines no targeting problem"));
 }
 
 TEST(RequestValidation, RejectsBadOptions) {
@@ -141,15 +257,61 @@ TEST(RequestValidation, RejectsBadOptions) {
   r = GoodRequest();
   r.options().gradient_method("secant");
   EXPECT_THAT(ErrorOf(r), HasSubstr("options.gradient_method: unknown method 'secant'"));
+  r.options().simulate_only(false);
+  EXPECT_THAT(ErrorOf(r), HasSubstr("options.gradient_method: unknown method 'secant'"));
+  r = GoodRequest();
+  r.options().simulate_only(false);
+  r.options().max_iterations(-1);
+  EXPECT_THAT(ErrorOf(r), HasSubstr("options.max_iterations: -1 is negative"));
 }
 
-TEST(RequestValidation, RejectsEveryControlSeedWhileNoControlsAreDefined) {
+TEST(RequestValidation, RejectsAnUnknownSeedNamingIt) {
   auto r = GoodRequest();
-  titan::ControlSeed seed;
-  seed.name("pitch_rate_1");
-  seed.value(0.1);
-  r.seeds({seed});
-  EXPECT_THAT(ErrorOf(r), HasSubstr("seeds[0].name: unknown control 'pitch_rate_1'"));
+  r.options().simulate_only(false);
+  r.seeds({Seed("roll_rate", 4.0), Seed("pitch", 0.1)});
+  const std::string e = ErrorOf(r);
+  EXPECT_THAT(e, HasSubstr("seeds[1] (pitch): unknown control 'pitch'"));
+  EXPECT_THAT(e, HasSubstr("pitch_rate_1"));  // the controls the problem has are listed
+}
+
+TEST(RequestValidation, AppliesAKnownSeedInItsOwnUnit) {
+  auto r = GoodRequest();
+  r.options().simulate_only(false);
+  // roll_rate is in deg/s in the mission file, bounds [3, 6] deg/s; stage1_aim_radius in km.
+  r.seeds({Seed("roll_rate", 4.5), Seed("stage1_aim_radius", 6550.0)});
+  const Job job = ValidateRequest(r, Missions(), kServer);
+  const auto& controls = job.spec->controls;
+  ASSERT_EQ(job.controls.size(), static_cast<Eigen::Index>(controls.size()));
+  const auto mission_values = targeting::MissionControlValues(*job.mission, *job.spec);
+  for (std::size_t k = 0; k < controls.size(); ++k) {
+    const double got = job.controls[static_cast<Eigen::Index>(k)];
+    if (controls[k].name == "roll_rate") {
+      EXPECT_DOUBLE_EQ(got, 4.5 * std::numbers::pi / 180.0);
+    } else if (controls[k].name == "stage1_aim_radius") {
+      EXPECT_DOUBLE_EQ(got, 6550.0e3);
+    } else {
+      EXPECT_EQ(got, mission_values[k]) << controls[k].name;  // the others keep the mission's
+    }
+  }
+  // A simulation with seeds flies those controls.
+  r.options().simulate_only(true);
+  EXPECT_EQ(ValidateRequest(r, Missions(), kServer).controls, job.controls);
+}
+
+TEST(RequestValidation, RejectsAnOutOfBoundsOrRepeatedSeedNamingIt) {
+  auto r = GoodRequest();
+  r.options().simulate_only(false);
+  r.seeds({Seed("roll_rate", 7.0)});
+  const std::string e = ErrorOf(r);
+  EXPECT_THAT(e, HasSubstr("seeds[0] (roll_rate): 7 deg/s is outside the bounds [3, 6] deg/s"));
+  r.seeds({Seed("roll_rate", 4.0), Seed("roll_rate", 5.0)});
+  EXPECT_THAT(ErrorOf(r), HasSubstr("seeds[1] (roll_rate): the control is named twice"));
+  r.seeds({Seed("roll_rate", std::numeric_limits<double>::quiet_NaN())});
+  EXPECT_THAT(ErrorOf(r), HasSubstr("seeds[0] (roll_rate): value nan is not finite"));
+  // The same rules for a simulation's seeds.
+  r.options().simulate_only(true);
+  r.seeds({Seed("roll_rate", 2.0)});
+  EXPECT_THAT(ErrorOf(r), HasSubstr("seeds[0] (roll_rate): 2 deg/s is outside the bounds"));
 }
 
 TEST(RequestValidation, RejectsEmptyShortAndOversizedWinds) {

@@ -1,11 +1,15 @@
 #include "server/result_builder.h"
 
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include "common/mission/mission.h"
+#include "common/targeting/targeting_spec.h"
 #include "service/client_filter.h"
 #include "titanPubSubTypes.h"
 
@@ -79,6 +83,68 @@ TEST(ResultBuilder, HistoryIsSampledAtTheIntervalWithTheLastRowKept) {
   ASSERT_EQ(r.history().size(), 5u);
   EXPECT_DOUBLE_EQ(r.history()[3].t_s(), 9.0);
   EXPECT_DOUBLE_EQ(r.history()[4].t_s(), 10.0);
+}
+
+TEST(ResultBuilder, OptimisationStatusMapsEveryTermination) {
+  using S = targeting::SolverSummary;
+  EXPECT_STREQ(OptimisationStatus(S::kConverged), "CONVERGED");
+  EXPECT_STREQ(OptimisationStatus(S::kMaxIterations), "NOT_CONVERGED");
+  EXPECT_STREQ(OptimisationStatus(S::kMaxTime), "NOT_CONVERGED");
+  EXPECT_STREQ(OptimisationStatus(S::kInfeasible), "INFEASIBLE");
+  EXPECT_STREQ(OptimisationStatus(S::kStopped), "CANCELLED");
+  EXPECT_STREQ(OptimisationStatus(S::kFailure), "FAILED");
+}
+
+TEST(ResultBuilder, SolutionRowsAreInTheMissionFilesUnitsWithSatisfied) {
+  const auto mission = mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
+  const auto spec = targeting::LoadTargetingSpec(mission);
+  const auto values = targeting::MissionControlValues(mission, spec);
+  const Eigen::VectorXd x =
+      Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  // Every constraint at a finite bound (met), except max_q: 2 tolerances above its upper bound.
+  Eigen::VectorXd g(static_cast<Eigen::Index>(spec.constraints.size()));
+  int max_q = -1;
+  for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+    const auto& c = spec.constraints[k];
+    g[static_cast<Eigen::Index>(k)] = std::isfinite(c.lower) ? c.lower : c.upper;
+    if (c.name == "max_q") {
+      max_q = static_cast<int>(k);
+      g[static_cast<Eigen::Index>(k)] = c.upper + 2.0 * c.tolerance;
+    }
+  }
+  ASSERT_GE(max_q, 0);
+  titan::Result r;
+  AddSolutionRows(spec, x, g, &r);
+  ASSERT_EQ(r.controls().size(), spec.controls.size());
+  EXPECT_EQ(r.controls()[0].name(), "roll_rate");
+  EXPECT_GT(r.controls()[0].value(), 3.0);  // deg/s, within the file's bounds [3, 6] deg/s
+  EXPECT_LT(r.controls()[0].value(), 6.0);
+  for (std::size_t k = 0; k < spec.controls.size(); ++k) {
+    EXPECT_EQ(r.controls()[k].name(), spec.controls[k].name);
+    // In the file's unit: the SI value divided by the unit's factor (deg/s, km, ...).
+    EXPECT_DOUBLE_EQ(r.controls()[k].value() * spec.controls[k].unit_factor,
+                     x[static_cast<Eigen::Index>(k)])
+        << spec.controls[k].name;
+  }
+  ASSERT_EQ(r.constraints().size(), spec.constraints.size());
+  const double psf = 47.880258980335843;  // Pa
+  const auto& q = r.constraints()[static_cast<std::size_t>(max_q)];
+  EXPECT_EQ(q.name(), "max_q");
+  EXPECT_NEAR(q.upper(), 730.0, 1e-9);  // psf, as written in mission.json
+  EXPECT_NEAR(q.value(), 731.0, 1e-9);  // 730 + 2 x 0.5 psf
+  EXPECT_FALSE(q.satisfied());
+  EXPECT_NEAR(spec.constraints[static_cast<std::size_t>(max_q)].upper, 730.0 * psf, 1e-6);
+  EXPECT_TRUE(std::isinf(q.lower()) && q.lower() < 0.0);  // one-sided: no lower bound
+  for (std::size_t k = 0; k < r.constraints().size(); ++k) {
+    if (static_cast<int>(k) != max_q) {
+      EXPECT_TRUE(r.constraints()[k].satisfied()) << k;
+    }
+  }
+  // The wrong sizes add nothing.
+  titan::Result empty;
+  AddSolutionRows(spec, Eigen::VectorXd(2), Eigen::VectorXd(), &empty);
+  EXPECT_TRUE(empty.controls().empty());
+  EXPECT_TRUE(empty.constraints().empty());
 }
 
 TEST(ClientIdFilter, ReadsTheClientIdOfSerialisedReplies) {
