@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
          {"server", true, "server id to send to (default: the least loaded)", "ID"},
          {"json", false, "print the result as one JSON object instead of the report", ""},
          {"wait", true, "give up after S seconds without a result (default: wait)", "S"},
-         {"count", true, "latency: requests to time (default: 20)", "N"},
+         {"count", true, "latency: requests to time (default: 20; 3 with --optimize)", "N"},
          {"seeds", true,
           "control seeds: FILE.json {\"controls\": {name: value}} or NAME=VALUE,... (each "
           "control's unit)",
