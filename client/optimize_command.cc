@@ -72,7 +72,7 @@ int RunOptimize(int argc, const char* const* argv) {
        {"max-iterations", true, "iteration limit (default: 50)", "N"},
        {"fd-step", true,
         "finite-difference step as a fraction of each control's scale (default: "
-        "1e-4)",
+        "1e-6)",
         "F"},
        {"json", false, "print one JSON object instead of the report", ""},
        {"help", false, "show this help", ""}});

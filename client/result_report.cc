@@ -1,7 +1,9 @@
 #include "client/result_report.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 namespace titan::client {
@@ -20,6 +22,20 @@ int ExitCodeOf(const std::string& status) {
   if (status == "REJECTED") return 2;
   if (status == "CANCELLED") return 4;
   return 1;
+}
+
+void WriteHistoryCsv(const titan::Result& result, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write the history file '" + path + "'");
+  std::fprintf(f, "t_s,altitude_m,mach,q_pa,alpha_deg,beta_deg,thrust_n,mass_kg\n");
+  for (const auto& h : result.history()) {
+    std::fprintf(f, "%.3f,%.3f,%.6f,%.3f,%.6f,%.6f,%.3f,%.3f\n", h.t_s(), h.altitude_m(), h.mach(),
+                 h.q_pa(), h.alpha_rad() * kDeg, h.beta_rad() * kDeg, h.thrust_n(), h.mass_kg());
+  }
+  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
+  if (std::fclose(f) != 0 || !ok) {
+    throw std::runtime_error("cannot write the history file '" + path + "'");
+  }
 }
 
 util::Json ResultJson(const titan::Result& r, const ClientTimings& timings) {

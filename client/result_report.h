@@ -26,6 +26,11 @@ util::Json ResultJson(const titan::Result& result, const ClientTimings& timings)
 //! message; to `out`.
 void PrintReport(const titan::Result& result, std::FILE* out);
 
+//! The result's time history as CSV (header t_s, altitude_m, mach, q_pa, alpha_deg, beta_deg,
+//! thrust_n, mass_kg; one row per history row) to `path`. Throws std::runtime_error naming the
+//! file if it cannot be written.
+void WriteHistoryCsv(const titan::Result& result, const std::string& path);
+
 //! Exit code of a result status: 0 CONVERGED or SIMULATED, 1 NOT_CONVERGED, INFEASIBLE or
 //! FAILED, 2 REJECTED, 4 CANCELLED (1 for an unknown status).
 int ExitCodeOf(const std::string& status);

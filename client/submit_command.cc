@@ -89,6 +89,10 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   const std::string mission = cl.GetString("mission", "titan4");
   const std::string wanted_server = cl.GetString("server", "");
   const std::string out_file = cl.GetString("out", "");
+  const std::string history_csv = cl.GetString("history-csv", "");
+  if (!history_csv.empty() && !(cl.GetDouble("history-interval", 0.0) > 0.0)) {
+    throw std::invalid_argument("option --history-csv needs --history-interval S (S > 0)");
+  }
   const bool json = cl.Has("json");
 
   titan::TargetingRequest request;
@@ -200,6 +204,7 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
 
   const util::Json j = ResultJson(*result, session.timings());
   if (!out_file.empty()) j.WriteFile(out_file);
+  if (!history_csv.empty()) WriteHistoryCsv(*result, history_csv);
   if (json) {
     std::cout << j.Dump() << "\n";
   } else {

@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
          {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
          {"history-interval", true, "time history every S seconds of flight (default: none)", "S"},
          {"out", true, "write the full result JSON to this file", "FILE"},
+         {"history-csv", true, "write the time history (with --history-interval) to this CSV file",
+          "FILE"},
          {"server", true, "server id to send to (default: the least loaded)", "ID"},
          {"json", false, "print the result as one JSON object instead of the report", ""},
          {"wait", true, "give up after S seconds without a result (default: wait)", "S"},

@@ -63,7 +63,7 @@ echo "== The main job: the stage II propellant margin optimised over the mission
 echo "   controls (6-DOF, calm; SQP with central differences on 2 threads of the server) =="
 opt_rc=0
 "$bin/titan-client" optimize --server quickstart --mission titan4 --wind data/winds/calm.csv \
-  || opt_rc=$?
+  --max-iterations 100 || opt_rc=$?
 case "$opt_rc" in
   0) ;;
   1) echo "quickstart: the optimisation ended without converging (see its message above)" ;;

@@ -12,7 +12,8 @@ start_server "$id" --result-lifetime 3 --log-level debug
 
 set +e
 "$bin/client/titan-client" simulate --server "$id" --wind "$data/winds/severe.csv" \
-  --history-interval 5 --out "$work/result.json" --json >"$work/stdout.json" 2>"$work/progress"
+  --history-interval 5 --out "$work/result.json" --history-csv "$work/history.csv" --json \
+  >"$work/stdout.json" 2>"$work/progress"
 rc=$?
 set -e
 [ "$rc" -eq 0 ] || { cat "$work/progress"; fail "simulate exited $rc"; }
@@ -30,6 +31,12 @@ def check(ok, what):
         print("FAIL:", what); sys.exit(1)
 check(r["status"] == "SIMULATED", "status " + r["status"])
 check(out == r, "--json and --out differ")
+rows = list(open(w + "/history.csv"))
+check(rows[0].strip() == "t_s,altitude_m,mach,q_pa,alpha_deg,beta_deg,thrust_n,mass_kg",
+      "history CSV header " + rows[0])
+check(len(rows) - 1 == len(r["history"]),
+      "history CSV rows %d, result %d" % (len(rows) - 1, len(r["history"])))
+check(abs(float(rows[-1].split(",")[7]) - r["history"][-1]["mass_kg"]) < 1e-3, "history CSV mass")
 check(abs(r["margin_lb"] - local["margin_lb"]) <= 1.0,
       "margin %.3f lb over DDS, %.3f lb locally" % (r["margin_lb"], local["margin_lb"]))
 check(abs(r["max_q_psf"] - local["max_q_psf"]) <= 1e-6 * local["max_q_psf"], "max q differs")

@@ -200,6 +200,49 @@ def table6_section(t):
             % (fits[0]["max_pitch_error_deg"], fits[0]["max_yaw_error_deg"]),
             "with no wind, %.2f deg and %.2f deg in the severe wind (%d and %d values clamped to their bounds)."
             % (fits[1]["max_pitch_error_deg"], fits[1]["max_yaw_error_deg"], fits[0]["clamped"], fits[1]["clamped"])]
+    m = {k: (r["calm"]["margin_lb"], r["wind"]["margin_lb"]) for k, r in rows.items()}
+    cl, sim, top6, loads3 = (m["three_dof_classical"], m["six_dof_of_three_dof"], m["six_dof_central"],
+                             m["three_dof_loads"])
+    out += ["", "What the table shows, and the causes of each gap (no wind / severe wind):", "",
+            "- The paper's order at the top holds: the 6-DOF optimisation beats the classical 3-DOF one,",
+            "  by %.1f / %.1f lb (paper 19.5 / 60.8 lb), and meets every constraint, the q-alpha, q-beta"
+            % (top6[0] - cl[0], top6[1] - cl[1]),
+            "  and POI conditions in the severe wind included. It is seeded from the classical",
+            "  controls; from the mission's own controls it converges to the same calm optimum",
+            "  (TrajectoryOptimisation test: 5,675 lb).",
+            "- The 3-DOF optimisation with the q-alpha limits separates the two causes: the constraint",
+            "  form accounts for %.1f / %.1f lb (3-DOF with q-alpha limits minus classical 3-DOF), the"
+            % (loads3[0] - cl[0], loads3[1] - cl[1]),
+            "  model for %.1f / %.1f lb (6-DOF minus 3-DOF, both with the q-alpha limits). The form"
+            % (top6[0] - loads3[0], top6[1] - loads3[1]),
+            "  dominates because the bundled q-alpha limit (3,300 psf deg, set so that it binds in the",
+            "  severe wind with the mission's controls) leaves the calm flight room for about 4.7 deg of",
+            "  alpha at max q, and the optimum uses it (q-alpha sits on its limit at both optima): lift in",
+            "  stage 0 turns the flight path at less gravity loss. Alpha = beta = 0 forbids that",
+            "  outright. The paper's small gains suggest limits that left its calm optimum little alpha.",
+            "- The 6-DOF simulation of the classical controls comes out %.1f / %.1f lb *above* the"
+            % (sim[0] - cl[0], sim[1] - cl[1]),
+            "  classical 3-DOF optimum (the paper: 28.8 / 35.7 lb below), and breaks constraints the",
+            "  3-DOF optimisation never saw (the table above). The autopilot's load relief is not ideal:",
+            "  the 6-DOF vehicle flies some alpha, which the margin likes for the reason above, and which",
+            "  is what breaks max q (and in the wind q-beta and alpha at separation). The 6-DOF effects",
+            "  the paper's bias stands for (inertias, cg offsets, the control response) are small here:",
+            "  the same controls flown in 3-DOF and 6-DOF differ by 13.5 lb (below). The transformation",
+            "  of the relieved attitude into rates also leaves a residual (the figures above).",
+            "- The absolute margins are far above the paper's for every method: the mission's stage I",
+            "  burnout aim is a sizing estimate, and every optimum lowers it (from 6,559 km to about",
+            "  6,512 km, with a radius rate of about 380 m/s against 167 m/s); the payload (15,700 kg) was",
+            "  calibrated for the mission's controls to give the paper's 2,100 lb, not for the optimum.",
+            "  Calibrating the payload at the optimum (about 1,600 kg more) would put the table on the",
+            "  paper's scale; it would move the calibration of Tables 4 and 5, so it is not done yet.",
+            "- Convergence: the paper reports about 95 % of the margin within the first 15 % of the",
+            "  iterations. Here the 3-DOF optimisations with the q-alpha limits reach 95 %% of their gain",
+            "  at %d and %d of %d and %d iterations, the 6-DOF ones at %d of %d and %d of %d."
+            % (rows["three_dof_loads"]["calm"]["iteration_95_margin"], rows["three_dof_loads"]["wind"]["iteration_95_margin"],
+               rows["three_dof_loads"]["calm"]["iterations"], rows["three_dof_loads"]["wind"]["iterations"],
+               rows["six_dof_central"]["calm"]["iteration_95_margin"], rows["six_dof_central"]["calm"]["iterations"],
+               rows["six_dof_central"]["wind"]["iteration_95_margin"], rows["six_dof_central"]["wind"]["iterations"]),
+            "- NAVE partials (the paper's last row) are not built yet."]
     return out, rows
 
 kinds = {
