@@ -1,5 +1,6 @@
 #include "client/flight_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 
@@ -42,6 +43,36 @@ FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_d
   mission::Mission mission = mission::LoadMission(mission_dir);
   environment::WindProfile wind = mission::ReadWindFile(wind_file);
   return {std::move(mission), std::move(wind), std::move(wind_file)};
+}
+
+util::Json ControlRowsJson(const std::vector<targeting::ControlRow>& rows) {
+  util::Json out = util::Json::Array();
+  for (const auto& row : rows) {
+    util::Json c = util::Json::Object();
+    c["name"] = row.name;
+    c["unit"] = row.unit;
+    c["value"] = row.value;
+    c["seed"] = row.seed;
+    c["lower"] = row.lower;
+    c["upper"] = row.upper;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+util::Json ConstraintRowsJson(const std::vector<targeting::ConstraintRow>& rows) {
+  util::Json out = util::Json::Array();
+  for (const auto& row : rows) {
+    util::Json c = util::Json::Object();
+    c["name"] = row.name;
+    c["unit"] = row.unit;
+    c["value"] = std::isfinite(row.value) ? util::Json(row.value) : util::Json();
+    if (std::isfinite(row.lower)) c["lower"] = row.lower;
+    if (std::isfinite(row.upper)) c["upper"] = row.upper;
+    c["satisfied"] = row.satisfied;
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 util::Json FlightJson(const sim::FlightResult& r, const std::string& model,

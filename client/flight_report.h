@@ -3,10 +3,12 @@
 // `simulate --json` and the readable event table, injection conditions and loads.
 
 #include <string>
+#include <vector>
 
 #include "common/environment/wind_profile.h"
 #include "common/mission/mission.h"
 #include "common/sim/flight3dof.h"
+#include "common/targeting/solution_table.h"
 #include "common/util/command_line.h"
 #include "common/util/json.h"
 
@@ -26,6 +28,11 @@ FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_d
 //! (and the 6-DOF maxima), steps, derivative_evaluations.
 util::Json FlightJson(const sim::FlightResult& r, const std::string& model,
                       const std::string& status = "");
+
+//! Solution rows as JSON arrays: controls {name, unit, value, seed, lower, upper}, constraints
+//! {name, unit, value (null if not finite), lower and upper (where finite), satisfied}.
+util::Json ControlRowsJson(const std::vector<targeting::ControlRow>& rows);
+util::Json ConstraintRowsJson(const std::vector<targeting::ConstraintRow>& rows);
 
 //! Event table, injection conditions, margin and loads, on stdout.
 void PrintFlightReport(const sim::FlightResult& r);

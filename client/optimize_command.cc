@@ -28,26 +28,6 @@ namespace {
 
 constexpr double kLb = 0.45359237;
 
-// Seeds file {"controls": {name: value}} in each control's own unit (the mission file's).
-Eigen::VectorXd ReadSeeds(const std::string& path, const targeting::TargetingSpec& spec,
-                          Eigen::VectorXd x) {
-  const util::Json doc = util::Json::ReadFile(path);
-  const util::Json* controls = doc.is_object() ? doc.Find("controls") : nullptr;
-  if (controls == nullptr || !controls->is_object()) {
-    throw std::invalid_argument(path + ": expected {\"controls\": {name: value}}");
-  }
-  std::vector<targeting::NamedControlValue> values;
-  for (std::size_t k = 0; k < controls->size(); ++k) {
-    const std::string& name = controls->key(k);
-    const util::Json& v = controls->value(k);
-    if (!v.is_number()) {
-      throw std::invalid_argument(path + ": controls." + name + ": must be a number");
-    }
-    values.push_back({name, v.AsNumber()});
-  }
-  return targeting::ApplyNamedControls(spec, values, std::move(x), path + ": controls");
-}
-
 }  // namespace
 
 int RunOptimize(int argc, const char* const* argv) {
@@ -134,7 +114,11 @@ int RunOptimize(int argc, const char* const* argv) {
                                     : targeting::TargetingForm::kClassical);
   const targeting::TrajectoryProblem problem(mission, spec, &wind, model);
   Eigen::VectorXd seed = problem.Seed();
-  if (cl.Has("seeds")) seed = ReadSeeds(cl.GetString("seeds", ""), spec, seed);
+  if (cl.Has("seeds")) {
+    const std::string path = cl.GetString("seeds", "");
+    seed = targeting::ApplyNamedControls(spec, targeting::ReadNamedControlsFile(path),
+                                         std::move(seed), path + ": controls");
+  }
 
   const auto start = std::chrono::steady_clock::now();
   options.clock_s = [start] {
@@ -156,30 +140,8 @@ int RunOptimize(int argc, const char* const* argv) {
 
   if (cl.Has("json")) {
     util::Json j = FlightJson(flight, model_name, termination);
-    util::Json controls = util::Json::Array();
-    for (const auto& row : control_rows) {
-      util::Json c = util::Json::Object();
-      c["name"] = row.name;
-      c["unit"] = row.unit;
-      c["value"] = row.value;
-      c["seed"] = row.seed;
-      c["lower"] = row.lower;
-      c["upper"] = row.upper;
-      controls.push_back(std::move(c));
-    }
-    j["controls"] = std::move(controls);
-    util::Json constraints = util::Json::Array();
-    for (const auto& row : constraint_rows) {
-      util::Json c = util::Json::Object();
-      c["name"] = row.name;
-      c["unit"] = row.unit;
-      c["value"] = row.value;
-      if (std::isfinite(row.lower)) c["lower"] = row.lower;
-      if (std::isfinite(row.upper)) c["upper"] = row.upper;
-      c["satisfied"] = row.satisfied;
-      constraints.push_back(std::move(c));
-    }
-    j["constraints"] = std::move(constraints);
+    j["controls"] = ControlRowsJson(control_rows);
+    j["constraints"] = ConstraintRowsJson(constraint_rows);
     j["iterations"] = summary.iterations;
     j["evaluations"] = summary.evaluations;
     j["wall_s"] = summary.wall_s;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/mission/wind_file.h"
+#include "common/targeting/solution_table.h"
 #include "common/util/json.h"
 
 namespace titan::client {
@@ -67,21 +68,11 @@ std::vector<titan::ControlSeed> ParseSeeds(const std::string& text) {
 }
 
 std::vector<titan::ControlSeed> ReadSeedsFile(const std::string& path) {
-  const util::Json doc = util::Json::ReadFile(path);
-  const util::Json* controls = doc.is_object() ? doc.Find("controls") : nullptr;
-  if (controls == nullptr || !controls->is_object()) {
-    throw std::invalid_argument(path + ": expected {\"controls\": {name: value}}");
-  }
   std::vector<titan::ControlSeed> seeds;
-  for (std::size_t k = 0; k < controls->size(); ++k) {
-    const std::string& name = controls->key(k);
-    const util::Json& v = controls->value(k);
-    if (!v.is_number()) {
-      throw std::invalid_argument(path + ": controls." + name + ": must be a number");
-    }
+  for (const auto& v : targeting::ReadNamedControlsFile(path)) {
     titan::ControlSeed seed;
-    seed.name(name);
-    seed.value(v.AsNumber());
+    seed.name(v.name);
+    seed.value(v.value);
     seeds.push_back(seed);
   }
   return seeds;

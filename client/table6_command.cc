@@ -144,18 +144,7 @@ util::Json CellJson(const Cell& c) {
   j["margin_6dof_lb"] = c.margin_6dof_lb;
   j["worst_6dof_in_tolerances"] = NumberOrNull(c.worst_in_tolerances);
   j["worst_6dof_constraint"] = c.worst_name;
-  util::Json rows = util::Json::Array();
-  for (const auto& r : c.constraints_6dof) {
-    util::Json o = util::Json::Object();
-    o["name"] = r.name;
-    o["unit"] = r.unit;
-    o["value"] = NumberOrNull(r.value);
-    if (std::isfinite(r.lower)) o["lower"] = r.lower;
-    if (std::isfinite(r.upper)) o["upper"] = r.upper;
-    o["satisfied"] = r.satisfied;
-    rows.push_back(std::move(o));
-  }
-  j["constraints_6dof"] = std::move(rows);
+  j["constraints_6dof"] = ConstraintRowsJson(c.constraints_6dof);
   util::Json x = util::Json::Array();
   for (Eigen::Index k = 0; k < c.x.size(); ++k) x.push_back(c.x[k]);
   j["x_si"] = std::move(x);

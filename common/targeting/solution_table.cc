@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/util/json.h"
+
 namespace titan::targeting {
 
 namespace {
@@ -16,6 +18,24 @@ std::string Number(double v) {
 }
 
 }  // namespace
+
+std::vector<NamedControlValue> ReadNamedControlsFile(const std::string& path) {
+  const util::Json doc = util::Json::ReadFile(path);
+  const util::Json* controls = doc.is_object() ? doc.Find("controls") : nullptr;
+  if (controls == nullptr || !controls->is_object()) {
+    throw std::invalid_argument(path + ": expected {\"controls\": {name: value}}");
+  }
+  std::vector<NamedControlValue> values;
+  for (std::size_t k = 0; k < controls->size(); ++k) {
+    const std::string& name = controls->key(k);
+    const util::Json& v = controls->value(k);
+    if (!v.is_number()) {
+      throw std::invalid_argument(path + ": controls." + name + ": must be a number");
+    }
+    values.push_back({name, v.AsNumber()});
+  }
+  return values;
+}
 
 Eigen::VectorXd ApplyNamedControls(const TargetingSpec& spec,
                                    const std::vector<NamedControlValue>& values, Eigen::VectorXd x,

@@ -20,6 +20,11 @@ struct NamedControlValue {
   double value = 0.0;  //!< [the control's unit]
 };
 
+//! The control values of a seeds file {"controls": {name: value, ...}} (each value in its
+//! control's own unit), in the file's order. Throws std::invalid_argument naming the file: it
+//! cannot be read or parsed, has no "controls" object, or a value is not a number.
+std::vector<NamedControlValue> ReadNamedControlsFile(const std::string& path);
+
 //! x (SI, spec order) with each named control set to its value. Throws std::invalid_argument
 //! naming `where`[i] (the seed's position), the control and the rule: an unknown control (with
 //! the names the problem has), a value that is not finite, a value outside the control's

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -62,6 +63,34 @@ TEST(ApplyNamedControls, NamesTheSeedAndTheRuleOfEveryError) {
   EXPECT_THAT(ErrorOf({{"roll_rate", 0.0}, {"roll_rate", 1.0}}),
               HasSubstr("seeds[1] (roll_rate): the control is named twice"));
   EXPECT_EQ(ErrorOf({{"roll_rate", -1.0}}), "(no error)");
+}
+
+TEST(ReadNamedControlsFile, ReadsTheControlsInOrderAndNamesTheFileInEveryError) {
+  const std::string dir = ::testing::TempDir();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+  };
+  const auto values =
+      ReadNamedControlsFile(write("seeds.json", R"({"controls": {"b": 2.5, "a": -1}})"));
+  ASSERT_EQ(values.size(), 2u);
+  EXPECT_EQ(values[0].name, "b");
+  EXPECT_EQ(values[0].value, 2.5);
+  EXPECT_EQ(values[1].name, "a");
+  const auto error = [](const std::string& path) {
+    try {
+      (void)ReadNamedControlsFile(path);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string text = write("text.json", R"({"controls": {"a": "fast"}})");
+  EXPECT_THAT(error(text), HasSubstr(text + ": controls.a: must be a number"));
+  const std::string flat = write("flat.json", R"({"a": 1})");
+  EXPECT_THAT(error(flat), HasSubstr(flat + ": expected {\"controls\": {name: value}}"));
+  EXPECT_THAT(error(dir + "/none.json"), HasSubstr("none.json"));
 }
 
 TEST(SolutionRows, AreInTheUnitsOfTheFileAndJudgeTheTolerance) {
