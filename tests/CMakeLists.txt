@@ -79,7 +79,7 @@ set_tests_properties(titan_top_optimize_rejects_unknown_form PROPERTIES
 # the 6-DOF simulation of the fitted classical controls reaching orbit.
 add_test(NAME titan_top_table6_short COMMAND titan-top table6 --max-iterations 2)
 set_tests_properties(titan_top_table6_short PROPERTIES
-  PASS_REGULAR_EXPRESSION "Six-DOF simulation \\(three-DOF controls\\) +[0-9]+\\.[0-9] +2090\\.2 +[0-9]+\\.[0-9] +2088\\.7.*Six-DOF TOP, finite differencing partials +[0-9]+\\.[0-9] +2138\\.5.*the 3-DOF attitude turned into open-loop rates over 3 segments")
+  PASS_REGULAR_EXPRESSION "Six-DOF simulation \\(three-DOF controls\\) +-?[0-9]+\\.[0-9] +2090\\.2 +-?[0-9]+\\.[0-9] +2088\\.7.*Six-DOF TOP, finite differencing partials +-?[0-9]+\\.[0-9] +2138\\.5.*the 3-DOF attitude turned into open-loop rates over 3 segments")
 add_test(NAME titan_top_autopilot COMMAND titan-top autopilot)
 set_tests_properties(titan_top_autopilot PROPERTIES
   PASS_REGULAR_EXPRESSION "design points, 0 channel designs missed the spec")

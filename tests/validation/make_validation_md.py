@@ -178,7 +178,7 @@ def table6_section(t):
     out.append("| Six-DOF TOP, NAVE partials | (not yet) | 2145.2 | (not yet) | N/A |")
     out += ["", "How each ran, and every method's controls flown in 6-DOF against the mission's",
             "constraints (the q-alpha and q-beta limits included; the classical rows are optimised",
-            "without them). \"95 %%\" is the first iteration whose margin is within 5 %% of the gain",
+            "without them). \"95 %\" is the first iteration whose margin is within 5 % of the gain",
             "from the seed to the result:", "",
             "| method | wind | termination | iterations | trajectories | wall, s | 95 % of the gain at | 6-DOF margin, lb | constraints in 6-DOF |",
             "|---|---|---|---|---|---|---|---|---|"]
@@ -216,7 +216,7 @@ def table6_section(t):
             "  model for %.1f / %.1f lb (6-DOF minus 3-DOF, both with the q-alpha limits). The form"
             % (top6[0] - loads3[0], top6[1] - loads3[1]),
             "  dominates because the bundled q-alpha limit (3,300 psf deg, set so that it binds in the",
-            "  severe wind with the mission's controls) leaves the calm flight room for about 4.7 deg of",
+            "  severe wind with the mission's controls) leaves the calm flight room for about 4.5 deg of",
             "  alpha at max q, and the optimum uses it (q-alpha sits on its limit at both optima): lift in",
             "  stage 0 turns the flight path at less gravity loss. Alpha = beta = 0 forbids that",
             "  outright. The paper's small gains suggest limits that left its calm optimum little alpha.",
@@ -227,16 +227,18 @@ def table6_section(t):
             "  the 6-DOF vehicle flies some alpha, which the margin likes for the reason above, and which",
             "  is what breaks max q (and in the wind q-beta and alpha at separation). The 6-DOF effects",
             "  the paper's bias stands for (inertias, cg offsets, the control response) are small here:",
-            "  the same controls flown in 3-DOF and 6-DOF differ by 13.5 lb (below). The transformation",
+            "  the same controls flown in 3-DOF and 6-DOF differ by %.1f lb (below). The transformation"
+            % (c6["margin_lb"] - c["margin_lb"]),
             "  of the relieved attitude into rates also leaves a residual (the figures above).",
             "- The absolute margins are far above the paper's for every method: the mission's stage I",
-            "  burnout aim is a sizing estimate, and every optimum lowers it (from 6,559 km to about",
-            "  6,512 km, with a radius rate of about 380 m/s against 167 m/s); the payload (15,700 kg) was",
+            "  burnout aim is a sizing estimate, and every optimum lowers it (the calm 6-DOF optimum: from",
+            "  6,559 km to %.1f km, with a radius rate of %.0f m/s against 167 m/s); the payload (15,700 kg) was"
+            % (rows["six_dof_central"]["calm"]["x_si"][12] / 1000.0, rows["six_dof_central"]["calm"]["x_si"][13]),
             "  calibrated for the mission's controls to give the paper's 2,100 lb, not for the optimum.",
             "  Calibrating the payload at the optimum (about 1,600 kg more) would put the table on the",
             "  paper's scale; it would move the calibration of Tables 4 and 5, so it is not done yet.",
             "- Convergence: the paper reports about 95 % of the margin within the first 15 % of the",
-            "  iterations. Here the 3-DOF optimisations with the q-alpha limits reach 95 %% of their gain",
+            "  iterations. Here the 3-DOF optimisations with the q-alpha limits reach 95 % of their gain",
             "  at %d and %d of %d and %d iterations, the 6-DOF ones at %d of %d and %d of %d."
             % (rows["three_dof_loads"]["calm"]["iteration_95_margin"], rows["three_dof_loads"]["wind"]["iteration_95_margin"],
                rows["three_dof_loads"]["calm"]["iterations"], rows["three_dof_loads"]["wind"]["iterations"],
@@ -260,7 +262,7 @@ L = ["# Validation and calibration against the paper", "",
      "Written by `tests/validation/make_validation_md.py BUILD_DIR` from `titan-top simulate --json`",
      "(calm wind at 0.5 s and 0.04 s, and the bundled severe wind). The calibration is made on the",
      "3-DOF flight (issue of the mission data); the 6-DOF flight (the default) flies the same",
-     "controls. The optimiser (Table 6) and the NAVE partials follow.", "",
+     "controls. Table 6 below runs the optimiser; the NAVE partials follow.", "",
      "## Table 4: events (calm wind)", "",
      "| event | paper, 6-DOF TOP (0.5 s) | 6-DOF, RKL3 0.5 s | 6-DOF, RKL3 0.04 s | 3-DOF, RKL3 0.5 s | 3-DOF, RKL3 0.04 s | kind |",
      "|---|---|---|---|---|---|---|"]
