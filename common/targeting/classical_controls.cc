@@ -39,13 +39,18 @@ ClassicalControls FitOpenLoopControls(const TargetingSpec& spec, const mission::
   mission::BurnoutAim aim = mission.stage1_burnout_aim();
   ApplyControls(spec, std::vector<double>(x.data(), x.data() + x.size()), &steering, &aim);
   const double relief_start = mission.event(mission::EventId::kLoadReliefStart).time;
+  // The fit starts where the first segment that ends after relief_start starts.
+  double first_start = relief_start;
+  for (const auto& seg : steering.segments) {
+    if (seg.end > relief_start) first_start = std::min(first_start, seg.start);
+  }
 
-  // Cumulative body-frame angles of the flown attitude from relief_start on, at each sample.
+  // Cumulative body-frame angles of the flown attitude from first_start on, at each sample.
   std::vector<double> t;
   std::vector<Eigen::Vector3d> angle;
   Eigen::Matrix3d previous;
   for (const auto& s : flight.history) {
-    if (s.t < relief_start) continue;
+    if (s.t < first_start) continue;
     const Eigen::Matrix3d R = math::RotationMatrix(s.q_IB);
     if (t.empty()) {
       angle.push_back(Eigen::Vector3d::Zero());

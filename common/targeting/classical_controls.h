@@ -1,13 +1,14 @@
 #pragma once
 // The classical flow's step from a 3-DOF optimum to flight parameters. The classical 3-DOF
 // optimisation (TargetingForm::kClassical) flies alpha = beta = 0 over load relief by
-// construction, so there its attitude is not the open-loop body-rate program: the program's
-// rates inside load relief only set where the attitude goes back to as the relief ramps out.
-// The paper: "the optimized flight parameters, such as body rates and target conditions, are
-// transformed into guidance parameters". This is that transformation: the pitch and yaw rates
-// (and pitch angular accelerations) of every stage 0 segment that ends after load relief starts
-// are fitted, segment after segment, to the attitude the 3-DOF flight flew, so that the
-// open-loop program flown in 6-DOF commands that attitude history.
+// construction, so there its attitude is not the open-loop body-rate program (the program's
+// rates inside load relief act only over the relief's ramp-in; from load_relief_end the
+// program goes on from the relieved attitude). The paper: "the optimized flight parameters,
+// such as body rates and target conditions, are transformed into guidance parameters". This is
+// that transformation: the pitch and yaw rates (and pitch angular accelerations) of every
+// stage 0 segment that ends after load relief starts are fitted, segment after segment from
+// the start of the first of them, to the attitude the 3-DOF flight flew, so that the open-loop
+// program flown in 6-DOF commands that attitude history.
 //
 // The fit: the 3-DOF attitude's body-frame rotation from one sample to the next (the rotation
 // vector of R_i^T R_i+1) is summed into cumulative pitch and yaw angles; the program's own are
