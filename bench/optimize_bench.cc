@@ -1,5 +1,5 @@
 // Optimisation cost on the bundled Titan IV mission in 6-DOF: one central-difference Jacobian
-// and gradient (14 controls, 9 constraints: 28 trajectories), and the whole 6-DOF optimisation
+// and gradient (15 controls, 9 constraints: 30 trajectories), and the whole 6-DOF optimisation
 // in the severe wind from the classical 3-DOF seed (the classical 3-DOF optimum in that wind,
 // its attitude turned into open-loop rates, computed outside the timing), each with 1 and 2
 // threads.

@@ -37,14 +37,7 @@ titan::Result RunSimulation(const Job& job, const std::string& server_id) {
     const bool history = job.history_interval_s > 0.0;
     sim::FlightOptions options;
     if (job.spec != nullptr && job.controls.size() > 0) {
-      mission::Stage0Steering steering = job.mission->stage0_steering();
-      mission::BurnoutAim aim = job.mission->stage1_burnout_aim();
-      targeting::ApplyControls(
-          *job.spec,
-          std::vector<double>(job.controls.data(), job.controls.data() + job.controls.size()),
-          &steering, &aim);
-      options.steering = steering;
-      options.stage1_aim = aim;
+      options = targeting::WithControls(*job.spec, *job.mission, job.controls, options);
     }
     const auto flight =
         job.model == "6dof"

@@ -102,7 +102,7 @@ std::vector<EventSpec> MissionEventSpecs(const mission::Mission& m, double* stag
 AscentModes::AscentModes(const mission::Mission& mission,
                          const gnc::AscentGuidanceOptions& guidance,
                          const mission::Stage0Steering& steering,
-                         const mission::BurnoutAim& stage1_aim)
+                         const mission::BurnoutAim& stage1_aim, double stage2_cutoff_true_anomaly)
     : mission_(mission),
       vehicle_(mission.vehicle()),
       guidance_(guidance),
@@ -113,7 +113,7 @@ AscentModes::AscentModes(const mission::Mission& mission,
   const double a = env::wgs84::kSemiMajorAxis;
   stage2_aim_ =
       gnc::OrbitInjectionAim(a + park.perigee_altitude, a + park.apogee_altitude, park.inclination,
-                             park.longitude_of_ascending_node, park.cutoff_true_anomaly,
+                             park.longitude_of_ascending_node, stage2_cutoff_true_anomaly,
                              env::wgs84::kGravitationalParameter);
   stage1_aim_.radius = stage1_aim.radius;
   stage1_aim_.radius_rate = stage1_aim.radius_rate;

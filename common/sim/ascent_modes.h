@@ -58,8 +58,10 @@ std::vector<EventSpec> MissionEventSpecs(const mission::Mission& mission, double
 class AscentModes {
  public:
   //! The mission flown with `steering` in stage 0 and `stage1_aim` for stage I.
+  //! stage2_cutoff_true_anomaly [rad]: where on the park orbit the stage II guidance cuts off.
   AscentModes(const mission::Mission& mission, const gnc::AscentGuidanceOptions& guidance,
-              const mission::Stage0Steering& steering, const mission::BurnoutAim& stage1_aim);
+              const mission::Stage0Steering& steering, const mission::BurnoutAim& stage1_aim,
+              double stage2_cutoff_true_anomaly);
 
   //! The conditions that depend on the state alone: stage1_propellant, stage2_propellant,
   //! stage2_cutoff. False for the others.

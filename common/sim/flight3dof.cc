@@ -40,8 +40,10 @@ class Flight3Dof final : public HybridSystem {
  public:
   Flight3Dof(const mission::Mission& mission, const env::WindProfile* wind,
              const FlightOptions& options)
-      : modes_(mission, options.guidance, options.steering.value_or(mission.stage0_steering()),
-               options.stage1_aim.value_or(mission.stage1_burnout_aim())),
+      : modes_(
+            mission, options.guidance, options.steering.value_or(mission.stage0_steering()),
+            options.stage1_aim.value_or(mission.stage1_burnout_aim()),
+            options.stage2_cutoff_true_anomaly.value_or(mission.park_orbit().cutoff_true_anomaly)),
         vehicle_(mission.vehicle()),
         wind_(wind),
         quaternion_gain_(EffectiveQuaternionGain(options)),

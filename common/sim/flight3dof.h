@@ -73,6 +73,9 @@ struct FlightOptions {
   std::optional<mission::Stage0Steering> steering;
   //! The stage I burnout aim instead of the mission's. Unset: the mission's.
   std::optional<mission::BurnoutAim> stage1_aim;
+  //! [rad] The stage II cutoff aim instead of the mission's: the true anomaly on the park orbit
+  //! at which the guidance cuts off. Unset: the park orbit's cutoff_true_anomaly.
+  std::optional<double> stage2_cutoff_true_anomaly;
   //! 3-DOF only (Fly6Dof rejects it): ideal load relief, the classical 3-DOF form of the
   //! paper's "alpha and beta = 0" over load relief. From load_relief_start the attitude is the
   //! command attitude turned toward the air-relative velocity by the fraction r of the angle

@@ -37,7 +37,8 @@ ClassicalControls FitOpenLoopControls(const TargetingSpec& spec, const mission::
   }
   mission::Stage0Steering steering = mission.stage0_steering();
   mission::BurnoutAim aim = mission.stage1_burnout_aim();
-  ApplyControls(spec, std::vector<double>(x.data(), x.data() + x.size()), &steering, &aim);
+  double cutoff = 0.0;
+  ApplyControls(spec, std::vector<double>(x.data(), x.data() + x.size()), &steering, &aim, &cutoff);
   const double relief_start = mission.event(mission::EventId::kLoadReliefStart).time;
   // The fit starts where the first segment that ends after relief_start starts.
   double first_start = relief_start;

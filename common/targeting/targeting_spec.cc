@@ -36,6 +36,8 @@ constexpr ControlKind kControlKinds[] = {
     {"yaw_acceleration", ControlQuantity::kYawAcceleration, true, UnitKind::kAngularAcceleration},
     {"stage1_aim_radius", ControlQuantity::kStage1AimRadius, false, UnitKind::kLength},
     {"stage1_aim_radius_rate", ControlQuantity::kStage1AimRadiusRate, false, UnitKind::kSpeed},
+    {"stage2_cutoff_true_anomaly", ControlQuantity::kStage2CutoffTrueAnomaly, false,
+     UnitKind::kAngle},
 };
 
 struct ConstraintKind {
@@ -304,13 +306,17 @@ std::vector<double> MissionControlValues(const mission::Mission& mission,
       case ControlQuantity::kStage1AimRadiusRate:
         x.push_back(aim.radius_rate);
         break;
+      case ControlQuantity::kStage2CutoffTrueAnomaly:
+        x.push_back(mission.park_orbit().cutoff_true_anomaly);
+        break;
     }
   }
   return x;
 }
 
 void ApplyControls(const TargetingSpec& spec, const std::vector<double>& x,
-                   mission::Stage0Steering* steering, mission::BurnoutAim* stage1_aim) {
+                   mission::Stage0Steering* steering, mission::BurnoutAim* stage1_aim,
+                   double* stage2_cutoff_true_anomaly) {
   if (x.size() != spec.controls.size()) {
     throw std::invalid_argument("ApplyControls: " + std::to_string(x.size()) + " values for " +
                                 std::to_string(spec.controls.size()) + " controls");
@@ -340,6 +346,13 @@ void ApplyControls(const TargetingSpec& spec, const std::vector<double>& x,
         break;
       case ControlQuantity::kStage1AimRadiusRate:
         stage1_aim->radius_rate = x[k];
+        break;
+      case ControlQuantity::kStage2CutoffTrueAnomaly:
+        if (stage2_cutoff_true_anomaly == nullptr) {
+          throw std::invalid_argument("ApplyControls: control '" + d.name +
+                                      "' sets the stage II cutoff, which this caller cannot fly");
+        }
+        *stage2_cutoff_true_anomaly = x[k];
         break;
     }
   }

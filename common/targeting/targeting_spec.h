@@ -35,6 +35,9 @@ enum class ControlQuantity {
   kYawAcceleration,      //!< yaw angular acceleration of a segment [rad/s^2]
   kStage1AimRadius,      //!< stage I burnout aim radius [m]
   kStage1AimRadiusRate,  //!< stage I burnout aim radius rate [m/s]
+  //! stage II cutoff aim: the true anomaly on the park orbit at which the guidance cuts off
+  //! [rad] (where along the orbit the vehicle injects; the orbit itself is the target's)
+  kStage2CutoffTrueAnomaly,
 };
 
 //! The file name of a quantity ("roll_rate", "pitch_rate", ..., "stage1_aim_radius_rate").
@@ -110,8 +113,12 @@ TargetingSpec LoadTargetingSpec(const mission::Mission& mission,
 std::vector<double> MissionControlValues(const mission::Mission& mission,
                                          const TargetingSpec& spec);
 
-//! The steering and stage I aim with the controls x (SI, spec order) applied to the mission's.
+//! The steering, stage I aim and stage II cutoff true anomaly with the controls x (SI, spec
+//! order) applied to the caller's (normally the mission's). Throws std::invalid_argument if x
+//! has the wrong size, or if the spec has a stage II cutoff control and
+//! stage2_cutoff_true_anomaly is null (a caller that cannot fly it must not drop it).
 void ApplyControls(const TargetingSpec& spec, const std::vector<double>& x,
-                   mission::Stage0Steering* steering, mission::BurnoutAim* stage1_aim);
+                   mission::Stage0Steering* steering, mission::BurnoutAim* stage1_aim,
+                   double* stage2_cutoff_true_anomaly = nullptr);
 
 }  // namespace titan::targeting

@@ -130,13 +130,20 @@ Eigen::VectorXd TrajectoryProblem::Seed() const {
   return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
 }
 
-sim::FlightResult TrajectoryProblem::Fly(const Eigen::VectorXd& x) const {
-  sim::FlightOptions options = options_;
-  mission::Stage0Steering steering = mission_.stage0_steering();
-  mission::BurnoutAim aim = mission_.stage1_burnout_aim();
-  ApplyControls(spec_, std::vector<double>(x.data(), x.data() + x.size()), &steering, &aim);
+sim::FlightOptions WithControls(const TargetingSpec& spec, const mission::Mission& mission,
+                                const Eigen::VectorXd& x, sim::FlightOptions options) {
+  mission::Stage0Steering steering = mission.stage0_steering();
+  mission::BurnoutAim aim = mission.stage1_burnout_aim();
+  double cutoff = mission.park_orbit().cutoff_true_anomaly;
+  ApplyControls(spec, std::vector<double>(x.data(), x.data() + x.size()), &steering, &aim, &cutoff);
   options.steering = steering;
   options.stage1_aim = aim;
+  options.stage2_cutoff_true_anomaly = cutoff;
+  return options;
+}
+
+sim::FlightResult TrajectoryProblem::Fly(const Eigen::VectorXd& x) const {
+  sim::FlightOptions options = WithControls(spec_, mission_, x, options_);
   // The classical form flies alpha = beta = 0 over load relief in 3-DOF (targeting_spec.h).
   options.ideal_load_relief =
       spec_.form == TargetingForm::kClassical && model_ == FlightModel::k3Dof;

@@ -28,6 +28,12 @@ const char* FlightModelName(FlightModel model);
 Eigen::VectorXd ConstraintValues(const TargetingSpec& spec, const mission::Mission& mission,
                                  const sim::FlightResult& flight);
 
+//! `options` with the controls x (SI, spec order) applied: the stage 0 steering, the stage I
+//! aim and the stage II cutoff that the flight flies instead of the mission's (the ideal load
+//! relief of the classical form is the caller's: TrajectoryProblem sets it for 3-DOF).
+sim::FlightOptions WithControls(const TargetingSpec& spec, const mission::Mission& mission,
+                                const Eigen::VectorXd& x, sim::FlightOptions options);
+
 class TrajectoryProblem final : public Problem {
  public:
   //! All references must outlive the problem; wind may be null (calm), autopilot is used in

@@ -209,7 +209,7 @@ def table6_section(t):
             % (top6[0] - cl[0], top6[1] - cl[1]),
             "  and POI conditions in the severe wind included. It is seeded from the classical",
             "  controls; from the mission's own controls it converges to the same calm optimum",
-            "  (TrajectoryOptimisation test: 5,675 lb).",
+            "  (TrajectoryOptimisation test: 5,677 lb).",
             "- The 3-DOF optimisation with the q-alpha limits separates the two causes: the constraint",
             "  form accounts for %.1f / %.1f lb (3-DOF with q-alpha limits minus classical 3-DOF), the"
             % (loads3[0] - cl[0], loads3[1] - cl[1]),

@@ -665,6 +665,8 @@ def targeting():
                      "scale": 5.0, "lower": 6500.0, "upper": 6620.0})
     controls.append({"name": "stage1_aim_radius_rate", "quantity": "stage1_aim_radius_rate",
                      "unit": "m/s", "scale": 20.0, "lower": -100.0, "upper": 400.0})
+    controls.append({"name": "stage2_cutoff_true_anomaly", "quantity": "stage2_cutoff_true_anomaly",
+                     "unit": "deg", "scale": 0.5, "lower": 0.0, "upper": 40.0})
     constraints = [
         {"name": "max_q", "quantity": "max_dynamic_pressure", "unit": "psf", "upper": MAX_Q_PSF,
          "tolerance": 0.5},

@@ -90,7 +90,7 @@ TEST(FitOpenLoopControls, RejectsAFlightWithoutHistory) {
   EXPECT_THAT([&] { (void)FitOpenLoopControls(spec, Titan4(), empty, problem.Seed()); },
               testing::ThrowsMessage<std::invalid_argument>(HasSubstr("no history")));
   EXPECT_THAT([&] { (void)FitOpenLoopControls(spec, Titan4(), empty, Eigen::VectorXd(2)); },
-              testing::ThrowsMessage<std::invalid_argument>(HasSubstr("2 values for 14")));
+              testing::ThrowsMessage<std::invalid_argument>(HasSubstr("2 values for 15")));
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(TargetingSpec, BundledMissionDefinesTheTable1Problem) {
   const TargetingSpec spec = LoadTargetingSpec(Titan4());
-  ASSERT_EQ(spec.controls.size(), 14u);
+  ASSERT_EQ(spec.controls.size(), 15u);
   ASSERT_EQ(spec.constraints.size(), 9u);
   EXPECT_EQ(spec.controls[0].name, "roll_rate");
   EXPECT_EQ(spec.controls[0].quantity, ControlQuantity::kRollRate);
@@ -179,13 +179,21 @@ TEST(TrajectoryProblem, ControlsReachTheFlight) {
   ASSERT_TRUE(c.ok) << c.message;
   EXPECT_NE(c.objective, a.objective);
   EXPECT_EQ(c.constraints[0], a.constraints[0]);  // stage 0 untouched
+  x = problem.Seed();
+  x[14] += 2.0 * kDeg;  // stage II cutoff true anomaly
+  const Evaluation d = problem.Evaluate(x);
+  ASSERT_TRUE(d.ok) << d.message;
+  EXPECT_NE(d.objective, a.objective);
+  EXPECT_EQ(d.constraints[0], a.constraints[0]);
+  // Cutting off 2 deg further along the same orbit turns its perigee by about 2 deg back:
+  // e sin(omega) and e cos(omega) move by about e * 2 deg (e = 0.0048).
+  EXPECT_GT(
+      std::abs(d.constraints[5] - a.constraints[5]) + std::abs(d.constraints[6] - a.constraints[6]),
+      0.5 * 0.0048 * 2.0 * kDeg);
 }
 
-// The calm 6-DOF optimisation with central differences: the seed (the mission's controls) breaks
-// the max-q limit of 730 psf (739 psf); SQP restores it and converges to a feasible point.
-// Measured: 17 iterations, 532 trajectories, margin 2051.4 lb.
 // The calm 6-DOF optimisation from the mission's own controls converges to a feasible point
-// with the load limits binding. Measured: 64 iterations, 1,857 trajectories, 5,675 lb against
+// with the load limits binding. Measured: 76 iterations, 2,387 trajectories, 5,677 lb against
 // 2,156 lb at the seed: the mission's stage I burnout aim is a sizing estimate, and the optimum
 // lowers it (docs/validation.md); the margins are calibration-dependent, the test checks the
 // gain (half of the measured one), the convergence and which constraints bind.
@@ -215,7 +223,7 @@ TEST(TrajectoryOptimisation, CalmSixDofConvergesToAFeasiblePointOnItsLoadLimits)
     EXPECT_GE(v, c.lower - c.tolerance) << c.name;
     EXPECT_LE(v, c.upper + c.tolerance) << c.name;
   }
-  EXPECT_GT(summary.at_x.objective - at_seed.objective, 0.5 * (5675.0 - 2156.0) * 0.45359237);
+  EXPECT_GT(summary.at_x.objective - at_seed.objective, 0.5 * (5677.0 - 2156.0) * 0.45359237);
   // Max q and q-alpha bind at the optimum (within two tolerances of their limits).
   for (int k : {0, 1}) {
     const auto& c = spec.constraints[static_cast<std::size_t>(k)];
