@@ -47,4 +47,21 @@ void BM_AeroForceCoefficients(benchmark::State& state) {
 }
 BENCHMARK(BM_AeroForceCoefficients)->Arg(0)->Arg(1);
 
+// The same path through the value-only evaluation the 3-DOF flight uses (no partials; the side
+// and normal force tables share the location of the query).
+void BM_AeroForceValues(benchmark::State& state) {
+  const auto mission =
+      titan::mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
+  const auto& aero = mission.vehicle().model(titan::vehicle::Configuration::kStage0).aerodynamics;
+  const double deg = 0.017453292519943295;
+  const double alpha0 = state.range(0) == 0 ? -8.0 * deg : 12.0 * deg;
+  double s = 0.0;
+  for (auto _ : state) {
+    s = s > 1.0 ? 0.0 : s + 1e-4;
+    benchmark::DoNotOptimize(
+        aero.ForceValues(0.2 + 6.0 * s, alpha0 + 4.0 * deg * s, (3.0 - 5.0 * s) * deg));
+  }
+}
+BENCHMARK(BM_AeroForceValues)->Arg(0)->Arg(1);
+
 }  // namespace

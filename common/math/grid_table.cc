@@ -27,31 +27,8 @@ struct Dual {
   std::array<double, N> g;
 };
 
-// Where a query coordinate falls on one axis, with the interpolation weights there. Filled by
-// Locate; only the members of the method in use are set.
-struct AxisQuery {
-  std::size_t interval;  // i: the coordinate lies in [x[i], x[i+1]]
-  std::size_t first;     // first stencil node
-  std::size_t count;     // stencil nodes: 2, or 2..4 for cubic on an axis other than the last
-  bool clamped;          // the coordinate was outside the range (gradient component zero)
-  // Cubic: clamped onto the end node `node`, where the Hermite weights are exactly (1, 0, 0, 0)
-  // or (0, 0, 1, 0): the interpolant along the axis is that node's value (its slope does not
-  // enter), so only that node's line is reduced.
-  bool fixed;
-  std::size_t node;
-  double t;      // linear: (x - x[i]) / (x[i+1] - x[i])
-  double inv_h;  // linear: 1 / (x[i+1] - x[i])
-  // Cubic: value weights of y[i], d[i], y[i+1], d[i+1] and the weights of the derivative.
-  std::array<double, 4> w;
-  std::array<double, 4> dw;
-  // Cubic, axis other than the last: lengths of the stencil intervals and their inverses.
-  std::array<double, kMaxStencil - 1> h;
-  std::array<double, kMaxStencil - 1> inv_h_stencil;
-  // Cubic, axis other than the last: grid constants of the slope derivatives at the interval's
-  // two nodes (GridAxisIndex::slope_c0 and slope_c1).
-  std::array<double, 2> slope_c0;
-  std::array<double, 2> slope_c1;
-};
+using AxisQuery = GridAxisQuery;
+static_assert(std::tuple_size_v<decltype(AxisQuery::h)> == kMaxStencil - 1);
 
 // GridAxisIndex::Find, inlined into the table queries.
 [[gnu::always_inline]] inline std::size_t FindIndexed(const GridAxisIndex& index,
@@ -77,9 +54,13 @@ struct AxisQuery {
 // order is HermiteEvaluate's value bit for bit, and on axis 0 dw its slope bit for bit (on the
 // later axes the derivative weights multiply by 1 / h instead of dividing: last-bit
 // differences in gradient components that no whole-line reference defines).
-[[gnu::always_inline]] inline void Locate(const std::vector<double>& x, const GridAxisIndex& index,
-                                          double xq, bool clamped, bool cubic, bool first_axis,
-                                          bool last_axis, AxisQuery& q) {
+// Without kGradient only the members the value needs are set (not dw, the inverse stencil
+// lengths and the slope-derivative constants).
+template <bool kGradient>
+[[gnu::always_inline]] inline void LocateOnAxis(const std::vector<double>& x,
+                                                const GridAxisIndex& index, double xq, bool clamped,
+                                                bool cubic, bool first_axis, bool last_axis,
+                                                AxisQuery& q) {
   q.clamped = clamped;
   q.fixed = false;
   const std::size_t i = FindIndexed(index, x, xq);
@@ -102,10 +83,12 @@ struct AxisQuery {
     q.count = std::min(i + 2, x.size() - 1) - q.first + 1;
     for (std::size_t s = 0; s + 1 < q.count; ++s) {
       q.h[s] = index.h[q.first + s];
-      q.inv_h_stencil[s] = index.inv_h[q.first + s];
+      if constexpr (kGradient) q.inv_h_stencil[s] = index.inv_h[q.first + s];
     }
-    q.slope_c0 = {index.slope_c0[i], index.slope_c0[i + 1]};
-    q.slope_c1 = {index.slope_c1[i], index.slope_c1[i + 1]};
+    if constexpr (kGradient) {
+      q.slope_c0 = {index.slope_c0[i], index.slope_c0[i + 1]};
+      q.slope_c1 = {index.slope_c1[i], index.slope_c1[i + 1]};
+    }
   }
   const double t = (xq - x[i]) / h;
   const double t2 = t * t;
@@ -115,9 +98,12 @@ struct AxisQuery {
   const double h01 = -2.0 * t3 + 3.0 * t2;
   const double h11 = t3 - t2;
   q.w = {h00, h10 * h, h01, h11 * h};
-  // (-6 t^2 + 6 t) / h is exactly -(6 t^2 - 6 t) / h: one division (none after axis 0).
-  const double dw0 = first_axis ? (6.0 * t2 - 6.0 * t) / h : (6.0 * t2 - 6.0 * t) * index.inv_h[i];
-  q.dw = {dw0, 3.0 * t2 - 4.0 * t + 1.0, -dw0, 3.0 * t2 - 2.0 * t};
+  if constexpr (kGradient) {
+    // (-6 t^2 + 6 t) / h is exactly -(6 t^2 - 6 t) / h: one division (none after axis 0).
+    const double dw0 =
+        first_axis ? (6.0 * t2 - 6.0 * t) / h : (6.0 * t2 - 6.0 * t) * index.inv_h[i];
+    q.dw = {dw0, 3.0 * t2 - 4.0 * t + 1.0, -dw0, 3.0 * t2 - 2.0 * t};
+  }
 }
 
 // Hermite form with weights w on (y0, d0, y1, d1), summed in HermiteEvaluate's order.
@@ -303,6 +289,91 @@ template <int N, int A, bool kCubic>
   }
 }
 
+// The value path: the value arithmetic of EndSlope, InteriorSlope, CubicAlong and Reduce above
+// (and so of MonotoneSlopes and HermiteEvaluate), term for term, without the gradient.
+
+// End-node slope of MonotoneSlopes.
+inline double EndSlopeValue(double h0, double h1, double del0, double del1) {
+  double d = ((2.0 * h0 + h1) * del0 - h0 * del1) / (h0 + h1);
+  if (std::signbit(d) != std::signbit(del0)) {
+    d = 0.0;
+  } else if (std::signbit(del0) != std::signbit(del1) && std::abs(d) > std::abs(3.0 * del0)) {
+    d = 3.0 * del0;
+  }
+  return d;
+}
+
+// Interior-node slope of MonotoneSlopes (weighted harmonic mean).
+inline double InteriorSlopeValue(double h0, double h1, double del0, double del1) {
+  if (del0 == 0.0 || del1 == 0.0 || std::signbit(del0) != std::signbit(del1)) return 0.0;
+  const double w1 = 2.0 * h1 + h0;
+  const double w2 = h1 + 2.0 * h0;
+  return (w1 + w2) / (w1 / del0 + w2 / del1);
+}
+
+// 1-D PCHIP along an axis other than the last of the stencil values y (n nodes on the axis).
+inline double CubicAlongValue(std::size_t n, const AxisQuery& q,
+                              const std::array<double, kMaxStencil>& y) {
+  const std::array<double, kMaxStencil - 1>& h = q.h;
+  std::array<double, kMaxStencil - 1> del;  // entries below q.count - 1 are filled
+  for (std::size_t s = 0; s + 1 < q.count; ++s) del[s] = (y[s + 1] - y[s]) / h[s];
+  std::array<double, 2> d;
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::size_t k = q.interval + e;
+    const std::size_t s = k - q.first;
+    if (n == 2) {
+      d[e] = del[0];
+    } else if (k == 0) {
+      d[e] = EndSlopeValue(h[0], h[1], del[0], del[1]);
+    } else if (k == n - 1) {
+      d[e] = EndSlopeValue(h[s - 1], h[s - 2], del[s - 1], del[s - 2]);
+    } else {
+      d[e] = InteriorSlopeValue(h[s - 1], h[s], del[s - 1], del[s]);
+    }
+  }
+  const std::size_t s0 = q.interval - q.first;
+  return Hermite(q.w, y[s0], d[0], y[s0 + 1], d[1]);
+}
+
+// Reduce without the gradient.
+template <int N, int A, bool kCubic>
+[[gnu::always_inline]] inline double ReduceValue(const std::array<std::vector<double>, N>& axes,
+                                                 const double* values, const double* slopes,
+                                                 const std::array<std::size_t, N>& strides,
+                                                 const std::array<AxisQuery, N>& q,
+                                                 std::size_t offset) {
+  const AxisQuery& qa = q[A];
+  if (kCubic && qa.fixed) {
+    if constexpr (A == N - 1) {
+      return values[offset + qa.node];
+    } else {
+      return ReduceValue<N, A + 1, kCubic>(axes, values, slopes, strides, q,
+                                           offset + qa.node * strides[A]);
+    }
+  }
+  if constexpr (A == N - 1) {
+    const std::size_t i = offset + qa.interval;
+    const double y0 = values[i];
+    const double y1 = values[i + 1];
+    if constexpr (kCubic) {
+      return Hermite(qa.w, y0, slopes[i], y1, slopes[i + 1]);
+    } else {
+      return y0 + (y1 - y0) * qa.t;
+    }
+  } else {
+    std::array<double, kMaxStencil> y;  // entries below qa.count are filled
+    for (std::size_t s = 0; s < qa.count; ++s) {
+      y[s] = ReduceValue<N, A + 1, kCubic>(axes, values, slopes, strides, q,
+                                           offset + (qa.first + s) * strides[A]);
+    }
+    if constexpr (kCubic) {
+      return CubicAlongValue(axes[A].size(), qa, y);
+    } else {
+      return y[0] + (y[1] - y[0]) * qa.t;
+    }
+  }
+}
+
 // Shortest round-trip text of a double, for messages.
 std::string Num(double v) {
   std::array<char, 32> buf{};
@@ -421,9 +492,10 @@ GridTable<N>::GridTable(std::string name, std::array<std::vector<double>, N> axe
 }
 
 template <int N>
-GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
+template <bool kGradient>
+void GridTable<N>::LocateInto(const std::array<double, N>& point,
+                              std::array<GridAxisQuery, N>& q) const {
   const bool cubic = method_ == GridInterpolation::kMonotoneCubic;
-  std::array<AxisQuery, N> q;  // filled by Locate
   for (std::size_t k = 0; k < N; ++k) {
     const std::vector<double>& x = axes_[k];
     double xq = point[k];
@@ -440,15 +512,43 @@ GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
       xq = std::clamp(xq, x.front(), x.back());
       clamped = true;
     }
-    Locate(x, index_[k], xq, clamped, cubic, k == 0, k == N - 1, q[k]);
+    LocateOnAxis<kGradient>(x, index_[k], xq, clamped, cubic, k == 0, k == N - 1, q[k]);
   }
+}
+
+template <int N>
+GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
+  std::array<AxisQuery, N> q;  // filled by LocateInto
+  LocateInto<true>(point, q);
   Dual<N> r;  // Reduce over axes 0..N-1 sets the value and every gradient component
-  if (cubic) {
+  if (method_ == GridInterpolation::kMonotoneCubic) {
     Reduce<N, 0, true>(axes_, values_.data(), slopes_.data(), strides_, q, 0, r);
   } else {
     Reduce<N, 0, false>(axes_, values_.data(), slopes_.data(), strides_, q, 0, r);
   }
   return {r.v, r.g};
+}
+
+template <int N>
+void GridTable<N>::Locate(const std::array<double, N>& point, GridLocation<N>& location) const {
+  LocateInto<false>(point, location.axis);
+}
+
+template <int N>
+double GridTable<N>::Value(const std::array<double, N>& point) const {
+  GridLocation<N> location;  // filled by Locate
+  Locate(point, location);
+  return ValueAt(location);
+}
+
+template <int N>
+double GridTable<N>::ValueAt(const GridLocation<N>& location) const {
+  if (method_ == GridInterpolation::kMonotoneCubic) {
+    return ReduceValue<N, 0, true>(axes_, values_.data(), slopes_.data(), strides_, location.axis,
+                                   0);
+  }
+  return ReduceValue<N, 0, false>(axes_, values_.data(), slopes_.data(), strides_, location.axis,
+                                  0);
 }
 
 template <int N>

@@ -58,6 +58,41 @@ struct GridAxisIndex {
   std::size_t Find(const std::vector<double>& x, double xq) const;
 };
 
+//! Where a query coordinate falls on one axis of a GridTable, with the interpolation weights
+//! there (part of a GridLocation; filled by the table, not meant to be read). Only the members
+//! of the method in use are set, and those of the gradient only by GridTable::Evaluate.
+struct GridAxisQuery {
+  std::size_t interval;  //!< i: the coordinate lies in [x[i], x[i+1]]
+  std::size_t first;     //!< first stencil node
+  std::size_t count;     //!< stencil nodes: 2, or 2..4 for cubic on an axis other than the last
+  bool clamped;          //!< the coordinate was outside the range (gradient component zero)
+  //! Cubic: clamped onto the end node `node`, where the Hermite weights are exactly
+  //! (1, 0, 0, 0) or (0, 0, 1, 0): the interpolant along the axis is that node's value (its
+  //! slope does not enter), so only that node's line is reduced.
+  bool fixed;
+  std::size_t node;
+  double t;      //!< linear: (x - x[i]) / (x[i+1] - x[i])
+  double inv_h;  //!< linear: 1 / (x[i+1] - x[i]) [1 / axis unit]
+  //! Cubic: value weights of y[i], d[i], y[i+1], d[i+1] and the weights of the derivative.
+  std::array<double, 4> w;
+  std::array<double, 4> dw;
+  //! Cubic, axis other than the last: lengths of the stencil intervals and their inverses.
+  std::array<double, 3> h;
+  std::array<double, 3> inv_h_stencil;
+  //! Cubic, axis other than the last: grid constants of the slope derivatives at the
+  //! interval's two nodes (GridAxisIndex::slope_c0 and slope_c1).
+  std::array<double, 2> slope_c0;
+  std::array<double, 2> slope_c1;
+};
+
+//! Where a query point lies on a table's grid (GridTable::Locate): reused to evaluate several
+//! tables on the same grid at one point (GridTable::ValueAt). No member initialisers: filled
+//! by Locate, and zeroing it on every query would cost more than the search.
+template <int N>
+struct GridLocation {
+  std::array<GridAxisQuery, N> axis;
+};
+
 //! Interpolation scheme of a GridTable.
 enum class GridInterpolation {
   kLinear,  //!< multilinear (tensor product of 1-D linear); continuous, kinks at knots
@@ -99,6 +134,20 @@ class GridTable {
   //! comment for the gradient at kinks. Allocation-free. Out of range: see OutOfGrid (the range
   //! is closed). A NaN coordinate throws std::invalid_argument naming the table and the axis.
   GridResult<N> Evaluate(const std::array<double, N>& point) const;
+  //! The value alone, bit for bit Evaluate(point).value, without the gradient's arithmetic.
+  double Value(const std::array<double, N>& point) const;
+  //! Where point lies on the grid, into location, for ValueAt of this table or of any table
+  //! with SameGrid: the out-of-range policy and the NaN check of this table apply (same errors
+  //! as Evaluate).
+  void Locate(const std::array<double, N>& point, GridLocation<N>& location) const;
+  //! The value at a location found by Locate of this table or of a table with SameGrid(*this)
+  //! (a location from another grid gives a meaningless value); bit for bit Evaluate's value.
+  double ValueAt(const GridLocation<N>& location) const;
+  //! True if other has the same axes (coordinates equal), interpolation and out-of-range
+  //! policy, so that their locations are interchangeable.
+  bool SameGrid(const GridTable& other) const {
+    return axes_ == other.axes_ && method_ == other.method_ && policy_ == other.policy_;
+  }
 
   const std::string& name() const { return name_; }
   //! Grid coordinates of axis k (0 <= k < N).
@@ -114,6 +163,9 @@ class GridTable {
   OutOfGrid policy() const { return policy_; }
 
  private:
+  // Fills q for point (policy and NaN check applied); the gradient's weights only if kGradient.
+  template <bool kGradient>
+  void LocateInto(const std::array<double, N>& point, std::array<GridAxisQuery, N>& q) const;
   std::string AxisLabel(std::size_t k) const;
   std::string Prefix() const;
 

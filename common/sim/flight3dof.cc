@@ -166,7 +166,7 @@ class Flight3Dof final : public HybridSystem {
       }
     }
     const auto& aero = vehicle_.model(modes_.configuration()).aerodynamics;
-    const auto c = aero.EvaluateForces(e.air.mach, e.air.alpha, e.air.beta);
+    const auto c = aero.ForceValues(e.air.mach, e.air.alpha, e.air.beta);
     const double qS = e.air.dynamic_pressure * aero.reference().area;
     const Eigen::Vector3d aero_B(-qS * c.axial.value, qS * c.side.value, -qS * c.normal.value);
     const Eigen::Vector3d force_B = Eigen::Vector3d(e.thrust, 0.0, 0.0) + aero_B;

@@ -232,7 +232,7 @@ class Flight6Dof final : public HybridSystem {
     const auto& model = vehicle_.model(config);
     const auto mp = model.mass_properties.Evaluate(m);
     const Eigen::Matrix3d inertia_rate = mp.d_inertia_d_mass * (-engines.flow);
-    const auto coefficients = model.aerodynamics.Evaluate(e.air.mach, e.air.alpha, e.air.beta);
+    const auto coefficients = model.aerodynamics.LoadValues(e.air.mach, e.air.alpha, e.air.beta);
     const auto aero = model.aerodynamics.Loads(coefficients, e.air.dynamic_pressure, mp.cg_B);
 
     // Autopilot inputs.

@@ -120,4 +120,53 @@ AeroValue AeroCoefficientTable::Evaluate(double mach, double alpha, double beta)
   return out;
 }
 
+void AeroCoefficientTable::Locate(double mach, double alpha, double beta,
+                                  AeroLocation& location) const {
+  const double point[3] = {mach, alpha, beta};
+  switch (axes_.size()) {
+    case 0:
+      break;
+    case 1:
+      table1_->Locate({point[axes_[0]]}, location.one);
+      break;
+    case 2:
+      table2_->Locate({point[axes_[0]], point[axes_[1]]}, location.two);
+      break;
+    default:
+      table3_->Locate({point[axes_[0]], point[axes_[1]], point[axes_[2]]}, location.three);
+      break;
+  }
+}
+
+double AeroCoefficientTable::Value(double mach, double alpha, double beta) const {
+  AeroLocation location;  // filled by Locate
+  Locate(mach, alpha, beta, location);
+  return ValueAt(location);
+}
+
+double AeroCoefficientTable::ValueAt(const AeroLocation& location) const {
+  switch (axes_.size()) {
+    case 0:
+      return constant_;
+    case 1:
+      return table1_->ValueAt(location.one);
+    case 2:
+      return table2_->ValueAt(location.two);
+    default:
+      return table3_->ValueAt(location.three);
+  }
+}
+
+bool AeroCoefficientTable::SameGrid(const AeroCoefficientTable& other) const {
+  if (axes_.empty() || axes_ != other.axes_) return false;
+  switch (axes_.size()) {
+    case 1:
+      return table1_->SameGrid(*other.table1_);
+    case 2:
+      return table2_->SameGrid(*other.table2_);
+    default:
+      return table3_->SameGrid(*other.table3_);
+  }
+}
+
 }  // namespace titan::vehicle

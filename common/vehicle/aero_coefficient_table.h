@@ -26,6 +26,15 @@ struct AeroValue {
   double d_beta = 0.0;   //!< per rad
 };
 
+//! Where a (Mach, alpha, beta) query lies on a coefficient table's grid
+//! (AeroCoefficientTable::Locate), to reuse for the tables on the same grid. Only the member of
+//! the table's dimension is filled.
+struct AeroLocation {
+  math::GridLocation<1> one;
+  math::GridLocation<2> two;
+  math::GridLocation<3> three;
+};
+
 //! A coefficient depending on a subset of the axes; immutable, allocation-free queries.
 class AeroCoefficientTable {
  public:
@@ -41,6 +50,15 @@ class AeroCoefficientTable {
   //! Value and partial derivatives at (mach, alpha [rad], beta [rad]); coordinates outside the
   //! grid are clamped to it (partial derivative along that axis zero).
   AeroValue Evaluate(double mach, double alpha, double beta) const;
+  //! The value alone, bit for bit Evaluate(mach, alpha, beta).value.
+  double Value(double mach, double alpha, double beta) const;
+  //! Where (mach, alpha [rad], beta [rad]) lies on the grid, into location (nothing for a
+  //! constant), for ValueAt of this table or of one with SameGrid; errors as Evaluate.
+  void Locate(double mach, double alpha, double beta, AeroLocation& location) const;
+  //! The value at a location from Locate of this table or of a table with SameGrid(*this).
+  double ValueAt(const AeroLocation& location) const;
+  //! True if both are tables (not constants) over the same axes with the same grid.
+  bool SameGrid(const AeroCoefficientTable& other) const;
 
   const std::string& name() const { return name_; }
   //! The axes it depends on (empty for a constant).

@@ -57,6 +57,11 @@ AerodynamicsModel::AerodynamicsModel(std::string name, const AeroReference& refe
   if (!reference.moment_reference_point_B.allFinite()) {
     throw std::invalid_argument(prefix + "moment reference point must be finite");
   }
+  for (int k = 0; k < kAeroCoefficientCount; ++k) {
+    int j = 0;
+    while (j < k && !tables_[j].SameGrid(tables_[k])) ++j;
+    location_of_[k] = j;
+  }
 }
 
 AeroCoefficients AerodynamicsModel::Evaluate(double mach, double alpha, double beta) const {
@@ -77,6 +82,28 @@ AeroCoefficients AerodynamicsModel::EvaluateForces(double mach, double alpha, do
   c.axial = tables_[kAxialForce].Evaluate(mach, alpha, beta);
   c.side = tables_[kSideForce].Evaluate(mach, alpha, beta);
   c.normal = tables_[kNormalForce].Evaluate(mach, alpha, beta);
+  return c;
+}
+
+AeroCoefficients AerodynamicsModel::Values(int count, double mach, double alpha,
+                                           double beta) const {
+  std::array<AeroLocation, kAeroCoefficientCount> location;  // filled where located
+  std::array<double, kAeroCoefficientCount> value{};
+  for (int k = 0; k < count; ++k) {
+    const auto& table = tables_[static_cast<std::size_t>(k)];
+    const int j = location_of_[static_cast<std::size_t>(k)];
+    if (j == k) table.Locate(mach, alpha, beta, location[static_cast<std::size_t>(k)]);
+    value[static_cast<std::size_t>(k)] = table.ValueAt(location[static_cast<std::size_t>(j)]);
+  }
+  AeroCoefficients c;
+  c.axial.value = value[kAxialForce];
+  c.side.value = value[kSideForce];
+  c.normal.value = value[kNormalForce];
+  c.roll.value = value[kRollMoment];
+  c.pitch.value = value[kPitchMoment];
+  c.yaw.value = value[kYawMoment];
+  c.x_cp_normal.value = value[kCpNormal];
+  c.x_cp_side.value = value[kCpSide];
   return c;
 }
 

@@ -82,6 +82,17 @@ class AerodynamicsModel {
   //! Only the force coefficients (axial, side, normal; the others left zero), for the 3-DOF
   //! flight, which has no use for the moments.
   AeroCoefficients EvaluateForces(double mach, double alpha, double beta) const;
+  //! The values alone (partials zero) of the force coefficients (axial, side, normal; the
+  //! others zero), bit for bit those of EvaluateForces: for the 3-DOF flight, which reads no
+  //! partial. Tables on the same grid share the location of the query.
+  AeroCoefficients ForceValues(double mach, double alpha, double beta) const {
+    return Values(kRollMoment, mach, alpha, beta);
+  }
+  //! The values alone (partials zero) of the force and moment coefficients (axial to yaw; the
+  //! cp stations zero), bit for bit those of Evaluate: all that Loads reads.
+  AeroCoefficients LoadValues(double mach, double alpha, double beta) const {
+    return Values(kCpNormal, mach, alpha, beta);
+  }
 
   //! Force and moment about cg_B [m] at dynamic pressure q [Pa]: F_B = q S (-C_A, C_Y, -C_N),
   //! M_cg = q S L (C_l, C_m, C_n) + (r_MRP - r_cg) x F_B.
@@ -93,9 +104,15 @@ class AerodynamicsModel {
   const AeroCoefficientTable& table(int id) const { return tables_[static_cast<std::size_t>(id)]; }
 
  private:
+  // Values of the coefficients with id below count, partials zero.
+  AeroCoefficients Values(int count, double mach, double alpha, double beta) const;
+
   std::string name_;
   AeroReference reference_;
   std::vector<AeroCoefficientTable> tables_;
+  //! Per coefficient, the first coefficient (itself if none before) whose table has the same
+  //! grid: where its query is located.
+  std::array<int, kAeroCoefficientCount> location_of_{};
 };
 
 }  // namespace titan::vehicle

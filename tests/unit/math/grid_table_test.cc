@@ -801,5 +801,92 @@ TEST(GridTableGradient, DerivativeFromAboveAtKinks3D) {
   CheckDerivativeFromAbove<3>(71, {4, 5, 4});
 }
 
+// ---------------------------------------------------------------------------------------------
+// Value path and shared locations
+
+// Value, and ValueAt of a location found by another table on the same grid, equal Evaluate's
+// value bit for bit: inside the grid, at the knots and edges, and clamped beyond both ends.
+template <int N>
+void CheckValuePath(unsigned seed, std::array<std::size_t, N> sizes, GridInterpolation method) {
+  std::mt19937 rng(seed);
+  for (int kind = 0; kind < 3; ++kind) {
+    std::array<std::vector<double>, N> axes;
+    std::size_t count = 1;
+    for (std::size_t k = 0; k < N; ++k) {
+      axes[k] = RandomAxis(rng, sizes[k], Uniform(rng, -2.0, 2.0));
+      count *= sizes[k];
+    }
+    const GridTable<N> a("a", axes, RandomValues(rng, count, kind), method);
+    const GridTable<N> b("b", axes, RandomValues(rng, count, (kind + 1) % 3), method);
+    ASSERT_TRUE(a.SameGrid(b));
+    for (int n = 0; n < 400; ++n) {
+      std::array<double, N> p;
+      for (std::size_t k = 0; k < N; ++k) {
+        const std::vector<double>& x = axes[k];
+        const double span = x.back() - x.front();
+        const int pick = (n + static_cast<int>(k)) % 8;
+        if (pick == 0) {
+          p[k] = x[static_cast<std::size_t>(n) % x.size()];  // a knot
+        } else if (pick == 1) {
+          p[k] = x.front() - 0.3 * span;  // clamped below
+        } else if (pick == 2) {
+          p[k] = x.back() + 0.3 * span;  // clamped above
+        } else {
+          p[k] = Uniform(rng, x.front(), x.back());
+        }
+      }
+      GridLocation<N> location;
+      a.Locate(p, location);
+      ASSERT_EQ(a.Value(p), a.Evaluate(p).value) << "kind " << kind << " n " << n;
+      ASSERT_EQ(a.ValueAt(location), a.Evaluate(p).value) << "kind " << kind << " n " << n;
+      ASSERT_EQ(b.ValueAt(location), b.Evaluate(p).value) << "kind " << kind << " n " << n;
+    }
+  }
+}
+
+TEST(GridTableValuePath, EqualsEvaluateValueExactly1D) {
+  CheckValuePath<1>(101, {7}, kCubic);
+  CheckValuePath<1>(102, {2}, kCubic);
+  CheckValuePath<1>(103, {6}, kLinear);
+}
+
+TEST(GridTableValuePath, EqualsEvaluateValueExactly2D) {
+  CheckValuePath<2>(107, {5, 6}, kCubic);
+  CheckValuePath<2>(108, {3, 2}, kCubic);
+  CheckValuePath<2>(109, {4, 5}, kLinear);
+}
+
+TEST(GridTableValuePath, EqualsEvaluateValueExactly3D) {
+  CheckValuePath<3>(113, {6, 4, 5}, kCubic);
+  CheckValuePath<3>(114, {2, 3, 4}, kCubic);
+  CheckValuePath<3>(115, {4, 3, 5}, kLinear);
+}
+
+TEST(GridTableValuePath, LocateAppliesTheTablesPolicyAndNaNCheck) {
+  const Table2 t("CN_test", {std::vector<double>{0.0, 1.0, 2.0}, std::vector<double>{0.0, 1.0}},
+                 {0.0, 1.0, 2.0, 3.0, 4.0, 5.0}, kCubic, OutOfGrid::kThrow, {"mach", "alpha"});
+  GridLocation<2> location;
+  EXPECT_THROW(t.Locate({2.5, 0.5}, location), std::out_of_range);
+  try {
+    t.Locate({0.5, std::numeric_limits<double>::quiet_NaN()}, location);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("CN_test"));
+    EXPECT_THAT(e.what(), HasSubstr("alpha"));
+    EXPECT_THAT(e.what(), HasSubstr("NaN"));
+  }
+}
+
+TEST(GridTableValuePath, SameGridNeedsEqualAxesMethodAndPolicy) {
+  const std::vector<double> x{0.0, 1.0, 2.0};
+  const std::vector<double> v{0.0, 1.0, 3.0};
+  const Table1 t("t", {x}, v, kCubic, OutOfGrid::kClamp);
+  EXPECT_TRUE(t.SameGrid(Table1("u", {x}, {5.0, 4.0, 4.0}, kCubic, OutOfGrid::kClamp)));
+  EXPECT_FALSE(
+      t.SameGrid(Table1("u", {std::vector<double>{0.0, 1.0, 2.5}}, v, kCubic, OutOfGrid::kClamp)));
+  EXPECT_FALSE(t.SameGrid(Table1("u", {x}, v, kLinear, OutOfGrid::kClamp)));
+  EXPECT_FALSE(t.SameGrid(Table1("u", {x}, v, kCubic, OutOfGrid::kThrow)));
+}
+
 }  // namespace
 }  // namespace titan::math

@@ -166,6 +166,66 @@ TEST(AerodynamicsModel, ForcesOnlyEqualTheFullEvaluation) {
   EXPECT_EQ(forces.roll.value, 0.0);
 }
 
+// A model whose tables lie on three different grids, so that the value path must locate each
+// group of tables on its own: c_side, c_pitch and x_cp_normal on grid A, c_normal and c_yaw on
+// grid B (another Mach axis), c_roll on (alpha, beta), c_axial against Mach, x_cp_side constant.
+AerodynamicsModel MixedGridModel() {
+  const std::vector<std::vector<double>> grid_a{kMachAxis, kAngleAxis, kAngleAxis};
+  const std::vector<double> mach_b{0.0, 0.5, 1.0, 2.0, 4.0};
+  const std::vector<std::vector<double>> grid_b{mach_b, kAngleAxis, kAngleAxis};
+  const std::vector<int> all{kMach, kAlpha, kBeta};
+  auto f1 = [](double m, double a, double b) { return 0.1 * m - 2.0 * b + a * b + 0.3 * m * m; };
+  auto f2 = [](double m, double a, double b) { return 3.0 * a - m * a + std::sin(4.0 * b); };
+  auto f3 = [](double m, double a, double b) { return 25.0 + m - 10.0 * a * a + 0.0 * b; };
+  std::vector<AeroCoefficientTable> t;
+  t.emplace_back("c_axial", std::vector<int>{kMach}, std::vector<std::vector<double>>{kMachAxis},
+                 std::vector<double>{0.3, 0.5, 0.7, 0.4});
+  t.emplace_back("c_side", all, grid_a, Sample(grid_a, f1, all));
+  t.emplace_back("c_normal", all, grid_b, Sample(grid_b, f2, all));
+  t.emplace_back("c_roll", std::vector<int>{kAlpha, kBeta},
+                 std::vector<std::vector<double>>{kAngleAxis, kAngleAxis},
+                 Sample({kAngleAxis, kAngleAxis}, f1, {kAlpha, kBeta}));
+  t.emplace_back("c_pitch", all, grid_a, Sample(grid_a, f2, all));
+  t.emplace_back("c_yaw", all, grid_b, Sample(grid_b, f3, all));
+  t.emplace_back("x_cp_normal", all, grid_a, Sample(grid_a, f3, all));
+  t.emplace_back("x_cp_side", 24.0);
+  AeroReference ref;
+  ref.area = 36.0;
+  ref.length = 3.05;
+  return AerodynamicsModel("mixed", ref, std::move(t));
+}
+
+TEST(AerodynamicsModel, ValuePathsEqualTheFullEvaluationExactly) {
+  const AerodynamicsModel model = MixedGridModel();
+  EXPECT_TRUE(model.table(kSideForce).SameGrid(model.table(kPitchMoment)));
+  EXPECT_FALSE(model.table(kSideForce).SameGrid(model.table(kNormalForce)));
+  EXPECT_FALSE(model.table(kCpSide).SameGrid(model.table(kCpSide)));  // a constant
+  // Inside the grids, at their knots and beyond them (clamped).
+  for (double mach : {-0.5, 0.0, 0.3, 0.8, 1.1, 1.9, 2.6, 3.0, 3.5, 4.5}) {
+    for (double alpha : {-14.0, -10.0, -4.0, 0.0, 1.3, 3.0, 7.7, 12.0}) {
+      for (double beta : {-11.0, -2.0, -0.6, 0.0, 2.9, 10.0, 20.0}) {
+        const double a = alpha * kDeg;
+        const double b = beta * kDeg;
+        const AeroCoefficients full = model.Evaluate(mach, a, b);
+        const AeroCoefficients loads = model.LoadValues(mach, a, b);
+        const AeroCoefficients forces = model.ForceValues(mach, a, b);
+        for (int id = 0; id < kAeroCoefficientCount; ++id) {
+          const std::string where = std::string(AeroCoefficientName(id)) + " at " +
+                                    std::to_string(mach) + ", " + std::to_string(alpha) + ", " +
+                                    std::to_string(beta);
+          const double want = full[id].value;
+          EXPECT_EQ(loads[id].value, id < kCpNormal ? want : 0.0) << where;
+          EXPECT_EQ(forces[id].value, id < kRollMoment ? want : 0.0) << where;
+          EXPECT_EQ(model.table(id).Value(mach, a, b), want) << where;
+          EXPECT_EQ(loads[id].d_mach, 0.0) << where;
+          EXPECT_EQ(loads[id].d_alpha, 0.0) << where;
+          EXPECT_EQ(loads[id].d_beta, 0.0) << where;
+        }
+      }
+    }
+  }
+}
+
 TEST(AerodynamicsModel, ValidationNamesTheRule) {
   AeroReference ref{0.0, 3.0, Eigen::Vector3d::Zero()};
   try {
