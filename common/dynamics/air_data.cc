@@ -13,7 +13,8 @@ AirData ComputeAirData(const AirDataInputs& in, const environment::AtmosphereFit
   namespace env = titan::environment;
   AirData out;
   const Eigen::Matrix3d R_IE = env::RotationInertialFromEarthFixed(in.earth_angle);
-  const env::GeodeticFrame g = env::EarthFixedToGeodeticFrame(R_IE.transpose() * in.p_I);
+  const env::GeodeticFrame g =
+      env::EarthFixedToGeodeticFrame(R_IE.transpose() * in.p_I, in.geodetic_angles);
   out.position = g.geodetic;
   out.atmosphere = atmosphere.Evaluate(out.position.height);
   out.v_air_I = env::EarthRelativeVelocity(in.p_I, in.v_I);

@@ -26,6 +26,9 @@ struct AirDataInputs {
   Eigen::Vector3d v_I = Eigen::Vector3d::Zero();       //!< inertial velocity in I [m/s]
   Eigen::Matrix3d R_IB = Eigen::Matrix3d::Identity();  //!< attitude, x_I = R_IB x_B
   double earth_angle = 0.0;                            //!< Earth rotation angle theta [rad]
+  //! false: AirData::position.latitude and longitude are not evaluated (NaN), for callers that
+  //! read only the height (everything else is the same bit for bit).
+  bool geodetic_angles = true;
 };
 
 struct AirData {

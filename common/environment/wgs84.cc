@@ -1,6 +1,7 @@
 #include "common/environment/wgs84.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -57,7 +58,7 @@ Eigen::Vector3d GeodeticToEarthFixed(const Geodetic& geodetic) {
           (n * (1.0 - kEccentricitySquared) + geodetic.height) * sin_lat};
 }
 
-GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E) {
+GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E, bool angles) {
   if (!p_E.allFinite()) {
     throw std::invalid_argument("EarthFixedToGeodetic: position p_E must be finite (got " +
                                 Str(p_E.x()) + ", " + Str(p_E.y()) + ", " + Str(p_E.z()) + ") m");
@@ -106,7 +107,7 @@ GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E) {
     su = (1.0 - wgs84::kFlattening) * num * inv;
   }
   GeodeticFrame out;
-  out.geodetic.latitude = std::atan2(num, den);
+  out.geodetic.latitude = angles ? std::atan2(num, den) : std::numeric_limits<double>::quiet_NaN();
   out.sin_latitude = sin_lat;
   out.cos_latitude = cos_lat;
   // h = p cos(phi) + z sin(phi) - a sqrt(1 - e^2 sin^2 phi): well conditioned at the poles and
@@ -114,14 +115,20 @@ GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E) {
   out.geodetic.height = p * cos_lat + z * sin_lat -
                         kSemiMajorAxis * std::sqrt(1.0 - kEccentricitySquared * sin_lat * sin_lat);
   if (p > 0.0) {
-    out.geodetic.longitude = std::atan2(y, x);
     out.sin_longitude = y / p;
     out.cos_longitude = x / p;
-    if (out.geodetic.longitude <= -std::numbers::pi) {  // keep (-pi, pi]
-      out.geodetic.longitude = std::numbers::pi;
-      out.sin_longitude = 0.0;
+    // atan2(y, x) rounds to -pi only just below the negative x axis (|y| below an ulp of pi
+    // against |x|): without angles, it is evaluated there alone, for the same sine.
+    const bool near_minus_pi = x < 0.0 && std::signbit(y) && -y < 1e-15 * -x;
+    if (angles || near_minus_pi) {
+      out.geodetic.longitude = std::atan2(y, x);
+      if (out.geodetic.longitude <= -std::numbers::pi) {  // keep (-pi, pi]
+        out.geodetic.longitude = std::numbers::pi;
+        out.sin_longitude = 0.0;
+      }
     }
   }
+  if (!angles) out.geodetic.longitude = std::numeric_limits<double>::quiet_NaN();
   return out;
 }
 

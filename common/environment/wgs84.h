@@ -74,6 +74,8 @@ struct GeodeticFrame {
 };
 
 //! EarthFixedToGeodetic (the same geodetic coordinates, bit for bit) with the sines and cosines.
-GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E);
+//! Without angles, geodetic.latitude and geodetic.longitude are NaN (their two atan2 are not
+//! evaluated); the height and the sines and cosines are the same bit for bit.
+GeodeticFrame EarthFixedToGeodeticFrame(const Eigen::Vector3d& p_E, bool angles = true);
 
 }  // namespace titan::environment

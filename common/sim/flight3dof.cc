@@ -148,7 +148,9 @@ class Flight3Dof final : public HybridSystem {
     const Eigen::Vector3d v = x.segment<3>(3);
     const double m = x[kMassIndex];
     e.R_IB = modes_.CommandAttitude(t, x);
-    e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
+    // The flight reads the geodetic height alone: no latitude and longitude.
+    e.air =
+        dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t), false}, atmosphere_, wind_);
     const double p_amb = e.air.atmosphere.pressure;
     if (modes_.srm_burning()) {
       for (int k = 0; k < vehicle_.srm().count(); ++k) {

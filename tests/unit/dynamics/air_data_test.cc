@@ -90,5 +90,28 @@ TEST(AirData, WindIsTakenInTheVehiclesOwnLocalFrame) {
   EXPECT_NEAR((air.v_air_B - Eigen::Vector3d(15.0, 0.0, 0.0)).norm(), 0.0, 1e-9);
 }
 
+TEST(AirData, WithoutGeodeticAnglesEverythingElseIsTheSame) {
+  Fixture f;
+  const env::WindProfile wind({{0.0, 15.0, 30.0}, {20000.0, 25.0, 300.0}});
+  AirDataInputs in{f.ground.position, f.ground.velocity + Eigen::Vector3d(120.0, -40.0, 310.0),
+                   f.R_IL, f.theta};
+  const AirData with = ComputeAirData(in, f.atmosphere, &wind);
+  in.geodetic_angles = false;
+  const AirData without = ComputeAirData(in, f.atmosphere, &wind);
+  EXPECT_TRUE(std::isnan(without.position.latitude));
+  EXPECT_TRUE(std::isnan(without.position.longitude));
+  EXPECT_EQ(without.position.height, with.position.height);
+  EXPECT_EQ(without.atmosphere.density, with.atmosphere.density);
+  EXPECT_EQ(without.R_IL, with.R_IL);
+  EXPECT_EQ(without.v_air_B, with.v_air_B);
+  EXPECT_EQ(without.wind_L, with.wind_L);
+  EXPECT_EQ(without.dwind_dh_L, with.dwind_dh_L);
+  EXPECT_EQ(without.mach, with.mach);
+  EXPECT_EQ(without.dynamic_pressure, with.dynamic_pressure);
+  EXPECT_EQ(without.alpha, with.alpha);
+  EXPECT_EQ(without.beta, with.beta);
+  EXPECT_GT(with.airspeed, 100.0);
+}
+
 }  // namespace
 }  // namespace titan::dynamics

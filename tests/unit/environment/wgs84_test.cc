@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace titan::environment {
@@ -222,6 +223,40 @@ TEST(Wgs84, InverseAgreesWithTheTrigonometricIterationAndGivesItsSinesAndCosines
   EXPECT_EQ(anti.geodetic.longitude, std::numbers::pi);
   EXPECT_EQ(anti.sin_longitude, 0.0);
   EXPECT_EQ(anti.cos_longitude, -1.0);
+}
+
+TEST(Wgs84, WithoutAnglesTheHeightSinesAndCosinesAreTheSameBitForBit) {
+  // Over the grid above, and just below the negative x axis, where atan2 rounds to -pi and the
+  // longitude is kept at +pi with sine +0 (so that case must still be found without angles).
+  std::vector<Eigen::Vector3d> points;
+  for (double lat_deg = -90.0; lat_deg <= 90.0; lat_deg += 2.5) {
+    for (double lon_deg = -180.0; lon_deg <= 180.0; lon_deg += 15.0) {
+      for (double h : {-10e3, 0.0, 30e3, 185e3, 1e7}) {
+        points.push_back(GeodeticToEarthFixed({lat_deg * kDeg, lon_deg * kDeg, h}));
+      }
+    }
+  }
+  const double a = wgs84::kSemiMajorAxis;
+  for (double y : {-0.0, -1e-300, -1e-9, -2e-9, -1e-6, -1e-3, 0.0, 1e-9}) {
+    points.emplace_back(-a, y, 1000.0);
+  }
+  int kept_at_pi = 0;
+  for (const Eigen::Vector3d& p : points) {
+    const GeodeticFrame with = EarthFixedToGeodeticFrame(p);
+    const GeodeticFrame without = EarthFixedToGeodeticFrame(p, false);
+    EXPECT_TRUE(std::isnan(without.geodetic.latitude));
+    EXPECT_TRUE(std::isnan(without.geodetic.longitude));
+    EXPECT_EQ(without.geodetic.height, with.geodetic.height);
+    for (const auto& [got, want] : {std::pair{without.sin_latitude, with.sin_latitude},
+                                    {without.cos_latitude, with.cos_latitude},
+                                    {without.sin_longitude, with.sin_longitude},
+                                    {without.cos_longitude, with.cos_longitude}}) {
+      EXPECT_EQ(got, want) << p.transpose();
+      EXPECT_EQ(std::signbit(got), std::signbit(want)) << p.transpose();
+    }
+    if (with.geodetic.longitude == std::numbers::pi && p.y() < 0.0) ++kept_at_pi;
+  }
+  EXPECT_GE(kept_at_pi, 1);  // the -pi case was exercised with y != 0
 }
 
 TEST(Wgs84, RejectsBadInput) {
