@@ -20,6 +20,11 @@ ThrustDirectionPartials ThrustDirection(const TvcDeflection& deflection) {
   return out;
 }
 
+Eigen::Vector3d ThrustDirectionVector(const TvcDeflection& deflection) {
+  const Eigen::Vector3d u(1.0, -std::tan(deflection.yaw), std::tan(deflection.pitch));
+  return u / u.norm();
+}
+
 ForceMoment EngineForceMoment(double thrust, const Eigen::Vector3d& direction_B,
                               const Eigen::Vector3d& thrust_point_B, const Eigen::Vector3d& cg_B) {
   ForceMoment out;

@@ -28,6 +28,8 @@ struct ThrustDirectionPartials {
 
 //! The direction of the convention above and its partials.
 ThrustDirectionPartials ThrustDirection(const TvcDeflection& deflection);
+//! The direction alone: ThrustDirection(deflection).direction_B bit for bit.
+Eigen::Vector3d ThrustDirectionVector(const TvcDeflection& deflection);
 
 //! A force and its moment about the cg, body axes.
 struct ForceMoment {

@@ -51,7 +51,7 @@ EngineSet ActiveEngines(const vehicle::Vehicle& vehicle, bool srm, double srm_ti
 }
 
 ThrustLoads ThrustAt(const EngineSet& set, const Eigen::Vector3d& cg_B, const Eigen::Vector3d& c,
-                     bool clamp) {
+                     bool clamp, bool jacobians) {
   ThrustLoads out;
   for (int k = 0; k < set.count; ++k) {
     const ActiveEngine& e = set.engine[static_cast<std::size_t>(k)];
@@ -64,6 +64,13 @@ ThrustLoads ThrustAt(const EngineSet& set, const Eigen::Vector3d& cg_B, const Ei
       yaw = std::clamp(yaw, -lim, lim);
     }
     out.max_deflection = std::max({out.max_deflection, std::abs(pitch), std::abs(yaw)});
+    if (!jacobians) {
+      const auto fm = dynamics::EngineForceMoment(
+          e.thrust, dynamics::ThrustDirectionVector({pitch, yaw}), e.point_B, cg_B);
+      out.force_B += fm.force_B;
+      out.moment_B += fm.moment_B;
+      continue;
+    }
     const auto d = dynamics::ThrustDirection({pitch, yaw});
     const auto fm = dynamics::EngineForceMoment(e.thrust, d.direction_B, e.point_B, cg_B);
     out.force_B += fm.force_B;
@@ -82,7 +89,7 @@ ThrustLoads ThrustAt(const EngineSet& set, const Eigen::Vector3d& cg_B, const Ei
       u = std::clamp(u, -1.0, 1.0);
     }
     out.moment_B.x() += set.roll_jet_torque * u;
-    out.d_moment_dc(0, gnc::kRoll) += set.roll_jet_torque / kRollJetFullCommand;
+    if (jacobians) out.d_moment_dc(0, gnc::kRoll) += set.roll_jet_torque / kRollJetFullCommand;
   }
   return out;
 }

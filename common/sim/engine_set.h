@@ -55,8 +55,9 @@ struct ThrustLoads {
 };
 
 //! The thrust loads of `set` about cg_B [m] for channel commands c (roll, pitch, yaw) [rad];
-//! `clamp` applies every engine's deflection limit (and the roll jets').
+//! `clamp` applies every engine's deflection limit (and the roll jets'). Without jacobians the
+//! Jacobians are left zero (the force, moment and deflections are the same bit for bit).
 ThrustLoads ThrustAt(const EngineSet& set, const Eigen::Vector3d& cg_B, const Eigen::Vector3d& c,
-                     bool clamp);
+                     bool clamp, bool jacobians = true);
 
 }  // namespace titan::sim

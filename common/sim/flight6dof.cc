@@ -12,6 +12,7 @@
 #include "common/dynamics/thrust_vector.h"
 #include "common/environment/earth_frames.h"
 #include "common/environment/gravity.h"
+#include "common/math/llt_solve3.h"
 #include "common/math/quaternion.h"
 #include "common/sim/ascent_modes.h"
 #include "common/sim/engine_set.h"
@@ -208,7 +209,9 @@ class Flight6Dof final : public HybridSystem {
     const Eigen::Vector3d attitude_integral = x.segment<3>(kAttitudeIntegralIndex);
     const Eigen::Vector3d w_E = env::EarthAngularVelocity();
     e.R_IB = math::RotationMatrix(q.normalized());
-    e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
+    // The flight reads the geodetic height alone: no latitude and longitude.
+    e.air =
+        dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t), false}, atmosphere_, wind_);
     const EngineSet engines =
         ActiveEngines(vehicle_, modes_.srm_burning(), t - modes_.srm_ignition(),
                       modes_.stage_burning(0), modes_.stage_burning(1), e.air.atmosphere.pressure);
@@ -301,13 +304,13 @@ class Flight6Dof final : public HybridSystem {
                                   Kn.cwiseProduct(n + Ki.cwiseProduct(xi3));
       const Eigen::Vector3d residual = c - law;
       const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
-                                Kw.asDiagonal() * inertia_llt.solve(th.d_moment_dc) +
+                                Kw.asDiagonal() * math::LltSolve3(inertia_llt, th.d_moment_dc) +
                                 Kn.asDiagonal() * lateral_of * th.d_force_dc;
       const Eigen::Vector3d step = J.partialPivLu().solve(residual);
       c -= step;
       if (step.lpNorm<Eigen::Infinity>() < 1e-14) break;
     }
-    const ThrustLoads th = ThrustAt(engines, mp.cg_B, c, true);
+    const ThrustLoads th = ThrustAt(engines, mp.cg_B, c, true, false);  // no Jacobians needed
     e.control = c;
     e.max_deflection = th.max_deflection;
     e.limited = th.limited;

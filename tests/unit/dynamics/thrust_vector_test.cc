@@ -55,5 +55,14 @@ TEST(ThrustVector, DirectionIsUnitAndItsPartialsMatchCentralDifferences) {
   EXPECT_LT((p.d_yaw - fd_yaw).norm(), 1e-9);
 }
 
+TEST(ThrustVector, DirectionAloneEqualsTheDirectionWithPartials) {
+  for (double pitch = -0.2; pitch <= 0.2; pitch += 0.0137) {
+    for (double yaw = -0.2; yaw <= 0.2; yaw += 0.0191) {
+      EXPECT_EQ(ThrustDirectionVector({pitch, yaw}), ThrustDirection({pitch, yaw}).direction_B)
+          << pitch << " " << yaw;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace titan::dynamics
