@@ -170,7 +170,8 @@ class Flight3Dof final : public HybridSystem {
     if (!(sin_angle > 0.0)) return;
     const double angle = std::atan2(sin_angle, u.x());
     e.R_IB = e.R_IB * Eigen::AngleAxisd(r * angle, n / sin_angle).toRotationMatrix();
-    e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
+    e.air =
+        dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t), false}, atmosphere_, wind_);
   }
 
   Evaluation Evaluate(double t, const Eigen::VectorXd& x) const {
@@ -180,7 +181,9 @@ class Flight3Dof final : public HybridSystem {
     const Eigen::Vector3d v = x.segment<3>(3);
     const double m = x[kMassIndex];
     e.R_IB = modes_.CommandAttitude(t, x);
-    e.air = dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t)}, atmosphere_, wind_);
+    // The flight reads the geodetic height alone: no latitude and longitude.
+    e.air =
+        dynamics::ComputeAirData({p, v, e.R_IB, modes_.EarthAngle(t), false}, atmosphere_, wind_);
     if (ideal_load_relief_ && t > load_relief_start_ && t <= load_relief_end_) {
       const double r = std::min(1.0, (t - load_relief_start_) / kLoadReliefRampDuration);
       Relieve(t, p, v, r, e);
@@ -202,7 +205,7 @@ class Flight3Dof final : public HybridSystem {
       }
     }
     const auto& aero = vehicle_.model(modes_.configuration()).aerodynamics;
-    const auto c = aero.EvaluateForces(e.air.mach, e.air.alpha, e.air.beta);
+    const auto c = aero.ForceValues(e.air.mach, e.air.alpha, e.air.beta);
     const double qS = e.air.dynamic_pressure * aero.reference().area;
     const Eigen::Vector3d aero_B(-qS * c.axial.value, qS * c.side.value, -qS * c.normal.value);
     const Eigen::Vector3d force_B = Eigen::Vector3d(e.thrust, 0.0, 0.0) + aero_B;
