@@ -2,7 +2,7 @@
 # by titan-server and by the unit tests (tests/unit/server/).
 add_library(titan_server_lib STATIC job_queue.cc job_runner.cc mission_catalog.cc
                                     request_validation.cc result_builder.cc server.cc server_log.cc
-                                    stoppable_problem.cc)
+                                    stoppable_problem.cc worker_pool.cc)
 target_include_directories(titan_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(titan_server_lib PUBLIC titan::core titan::service Threads::Threads
                                        PRIVATE titan_warnings)

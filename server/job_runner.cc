@@ -1,5 +1,6 @@
 #include "server/job_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <sstream>
@@ -60,7 +61,7 @@ titan::Result RunSimulation(const Job& job, const std::string& server_id) {
 }
 
 titan::Result RunOptimisation(
-    const Job& job, const std::string& server_id, int threads,
+    const Job& job, const std::string& server_id, WorkerPool& pool,
     const std::function<void(const targeting::IterationReport&)>& progress) {
   const auto fail = [&](const std::string& message) {
     titan::Result result =
@@ -81,7 +82,10 @@ titan::Result RunOptimisation(
     options.ftol_rel = job.ftol_rel;
     options.gradients.scheme = job.scheme;
     options.gradients.relative_step = kRelativeStep;
-    options.gradients.threads = threads;
+    options.gradients.threads = std::max(1, pool.size());
+    options.gradients.parallel_for = [&pool](int count, const std::function<void(int)>& task) {
+      pool.ParallelFor(count, task);
+    };
     options.progress = progress;
     const JobStop* stop = job.stop.get();
     options.stop_requested = [stop] { return stop->Requested(); };

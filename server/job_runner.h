@@ -8,6 +8,7 @@
 
 #include "common/targeting/solver.h"
 #include "server/job.h"
+#include "server/worker_pool.h"
 #include "titan.h"
 
 namespace titan::server {
@@ -19,7 +20,8 @@ titan::Result RunSimulation(const Job& job, const std::string& server_id);
 
 //! The optimisation of job (job.spec set, job.controls the seed): the stage II propellant margin
 //! maximised over the controls subject to the constraints, finite-difference gradients
-//! (job.scheme, steps of kRelativeStep of each control's scale) on `threads` threads, the
+//! (job.scheme, steps of kRelativeStep of each control's scale) in pool.size() column
+//! partitions (at least 1) run by pool.ParallelFor (shared with the other running jobs), the
 //! iteration, time and tolerance limits of the job. `progress` is called on this thread after
 //! every iteration. Stops (within about one trajectory) once job.stop is requested: CANCELLED
 //! with the reason. Otherwise the status maps the solver's termination (OptimisationStatus) and
@@ -27,7 +29,7 @@ titan::Result RunSimulation(const Job& job, const std::string& server_id);
 //! optimize does) for the events, POI, margin, loads, optional history and the constraint rows;
 //! objective [kg], iterations and the solver's trajectory evaluations are set.
 titan::Result RunOptimisation(
-    const Job& job, const std::string& server_id, int threads,
+    const Job& job, const std::string& server_id, WorkerPool& pool,
     const std::function<void(const targeting::IterationReport&)>& progress);
 
 }  // namespace titan::server

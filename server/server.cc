@@ -105,6 +105,7 @@ void Server::Start() {
   progress_writer_ = p->Writer(progress_topic, service::ProgressWriterQos());
   result_writer_ = p->Writer(result_topic, service::ResultWriterQos());
 
+  pool_ = std::make_unique<WorkerPool>(options_.threads);
   for (int i = 0; i < options_.jobs; ++i) workers_.emplace_back([this] { Work(); });
 
   request_listener_ = std::make_unique<RequestListener>(*this);
@@ -122,8 +123,9 @@ void Server::Start() {
   std::ostringstream ready;
   ready << "titan-server " << options_.server_id << " ready on domain " << options_.domain
         << ": missions " << names << "; " << options_.jobs << " job(s) at a time, "
-        << options_.threads << " thread(s) per job; results kept " << options_.result_lifetime_s
-        << " s";
+        << options_.threads
+        << " thread(s) for trajectory evaluations shared by the jobs; results kept "
+        << options_.result_lifetime_s << " s";
   log_.Info(ready.str());
   for (const auto& name : missions_.Names()) {
     if (missions_.Targeting(name) == nullptr) {
@@ -445,14 +447,14 @@ void Server::Work() {
     } else {
       std::ostringstream what;
       what << "request " << job->request_id << ": running optimize (" << job->model << ", "
-           << job->gradient_method << " differences on " << options_.threads
+           << job->gradient_method << " differences on the shared pool of " << options_.threads
            << " thread(s), at most " << job->max_iterations << " iterations";
       if (job->max_time_s > 0.0) what << " and " << job->max_time_s << " s";
       what << ") of mission " << job->mission_name;
       log_.Info(what.str());
       const Job& running = *job;
       result = RunOptimisation(
-          running, options_.server_id, options_.threads,
+          running, options_.server_id, *pool_,
           [this, &running, &related](const targeting::IterationReport& report) {
             const double elapsed = Seconds(running.accepted);
             PublishProgress(running.request_id, running.client_id, "RUNNING", 0, report.evaluations,

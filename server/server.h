@@ -1,10 +1,10 @@
 #pragma once
 // The targeting server: DDS intake of requests and cancels, the job queue and its worker
-// threads, progress and results to the requesting client, the status announcement. The
-// request listener only validates and enqueues (or answers at once: REJECTED, a repeated
-// request id); simulations and optimisations run on the workers. A Cancel, the requesting
-// client going away (cancel_on_disconnect) or Stop interrupt a running optimisation.
-// docs/protocol.md describes the protocol.
+// threads, one pool of threads for the trajectory evaluations of all running jobs, progress and
+// results to the requesting client, the status announcement. The request listener only validates
+// and enqueues (or answers at once: REJECTED, a repeated request id); simulations and optimisations
+// run on the workers. A Cancel, the requesting client going away (cancel_on_disconnect) or Stop
+// interrupt a running optimisation. docs/protocol.md describes the protocol.
 
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/rtps/common/SampleIdentity.h>
@@ -24,6 +24,7 @@
 #include "server/job_queue.h"
 #include "server/mission_catalog.h"
 #include "server/server_log.h"
+#include "server/worker_pool.h"
 #include "service/participant.h"
 #include "titan.h"
 
@@ -34,8 +35,11 @@ struct ServerOptions {
   std::string version;    //!< announced on the status topic
   int domain = 0;         //!< DDS domain id
   int jobs = 1;           //!< jobs run at the same time (worker threads)
-  //! threads per job: the finite-difference columns of an optimisation are evaluated on this
-  //! many threads (a simulation uses one); at most jobs x threads threads compute at once
+  //! threads for trajectory evaluations, shared by all running jobs: the finite-difference
+  //! columns of every optimisation's Jacobians (in this many partitions) run on one pool of
+  //! this many threads, each job's own thread helping with its own columns (a simulation and
+  //! the line-search flights run on the job's thread); at most jobs + threads threads compute
+  //! at once
   int threads = 1;
   double result_lifetime_s = 600.0;  //!< [s] a result instance is unregistered this long after
   //! [s] each job takes at least this long (the worker waits after the flight): a testing aid
@@ -132,6 +136,7 @@ class Server {
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   titan::ServerStatus status_;
+  std::unique_ptr<WorkerPool> pool_;  // from Start; outlives the workers that use it
   std::vector<std::thread> workers_;
 };
 

@@ -34,8 +34,9 @@ constexpr const char* kUsage =
     "titan/targeting/request, runs them on worker threads (--jobs at a time, first in first\n"
     "out) and sends each requesting client its progress and one result: simulations (6dof\n"
     "or 3dof) and optimisations of the stage II propellant margin over the mission's\n"
-    "targeting controls (SQP, finite differences on --threads threads, progress after every\n"
-    "iteration; a Cancel stops a running optimisation).\n"
+    "targeting controls (SQP, finite differences on one pool of --threads threads shared by\n"
+    "all running jobs, progress after every iteration; a Cancel stops a running\n"
+    "optimisation).\n"
     "DDS settings come from FASTRTPS_DEFAULT_PROFILES_FILE (deploy/dds/loopback.xml keeps all\n"
     "traffic on this machine). On SIGINT or SIGTERM it stops taking requests, answers the\n"
     "queued ones CANCELLED, stops the running optimisations (CANCELLED with their best\n"
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
           "DIR"},
          {"domain", true, "DDS domain id, 0..232 (default: $TITAN_DDS_DOMAIN or 0)", "ID"},
          {"jobs", true, "jobs run at the same time, one worker thread each (default: 1)", "N"},
-         {"threads", true, "threads per job: an optimisation's finite differences (default: 1)",
+         {"threads", true, "threads for trajectory evaluations, shared by all jobs (default: 1)",
           "N"},
          {"server-id", true, "name announced on the status topic (default: host-pid)", "NAME"},
          {"result-lifetime", true, "seconds a result stays available (default: 600)", "S"},

@@ -195,25 +195,47 @@ FiniteDifferenceResult FiniteDifferenceJacobian(const Problem& problem, const Ei
   result.d_constraints = Eigen::MatrixXd::Zero(m, n);
   std::vector<ColumnStatus> status(static_cast<std::size_t>(n));
   const int workers = std::max(1, std::min(options.threads, n));
+  // Each worker records that it ran and what escaped it (per worker: nothing shared).
+  std::vector<char> ran(static_cast<std::size_t>(workers), 0);
+  std::vector<std::exception_ptr> escaped(static_cast<std::size_t>(workers));
   auto work = [&](int k) {
-    for (int j = k; j < n; j += workers) {
-      ComputeColumn(problem, x, at_x, j, plans[static_cast<std::size_t>(j)], &result,
-                    &status[static_cast<std::size_t>(j)]);
+    if (k < 0 || k >= workers) return;
+    const auto slot = static_cast<std::size_t>(k);
+    ran[slot] = 1;
+    try {
+      for (int j = k; j < n; j += workers) {
+        ComputeColumn(problem, x, at_x, j, plans[static_cast<std::size_t>(j)], &result,
+                      &status[static_cast<std::size_t>(j)]);
+      }
+    } catch (...) {
+      escaped[slot] = std::current_exception();
     }
   };
-  // Workers 1..workers-1 on their own threads, worker 0 (and any that could not be started)
-  // on the calling thread; which thread runs a worker does not change its columns.
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(workers));
-  int started = 1;
-  try {
-    for (; started < workers; ++started) pool.emplace_back(work, started);
-  } catch (const std::system_error&) {
-    // fewer threads: the remaining workers run below
+  if (workers == 1) {
+    work(0);
+  } else if (options.parallel_for) {
+    options.parallel_for(workers, work);
+  } else {
+    // Workers 1..workers-1 on their own threads, worker 0 (and any that could not be started)
+    // on the calling thread; which thread runs a worker does not change its columns.
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(workers));
+    int started = 1;
+    try {
+      for (; started < workers; ++started) pool.emplace_back(work, started);
+    } catch (const std::system_error&) {
+      // fewer threads: the remaining workers run below
+    }
+    work(0);
+    for (int k = started; k < workers; ++k) work(k);
+    for (std::thread& t : pool) t.join();
   }
-  work(0);
-  for (int k = started; k < workers; ++k) work(k);
-  for (std::thread& t : pool) t.join();
+  for (int k = 0; k < workers; ++k) {
+    if (ran[static_cast<std::size_t>(k)] == 0) work(k);  // an executor that skipped a task
+  }
+  for (const std::exception_ptr& e : escaped) {
+    if (e) std::rethrow_exception(e);
+  }
   for (const ColumnStatus& s : status) {
     result.evaluations += s.evaluations;
     if (!s.ok && result.ok) {

@@ -19,13 +19,19 @@
 // (eps_f 1e-12); 1e-6 keeps it O(h^2)-accurate to ~1e-10 relative on smooth problems. The
 // sweep on an analytic problem is in tests/unit/targeting/finite_differences_test.cc.
 //
-// Parallelism: min(threads, n) workers, worker 0 on the calling thread and the others on
-// std::threads started per call (threads = 1 starts none). Worker k takes the columns j with
-// j % workers == k and writes only those columns' results; nothing else is shared. Each
-// column's points and arithmetic do not depend on which worker computes it, so the result is
-// bit-identical for every thread count (given a deterministic Problem::Evaluate).
+// Parallelism: min(threads, n) workers. Worker k takes the columns j with j % workers == k and
+// writes only those columns' results; nothing else is shared. Without an executor
+// (parallel_for empty) worker 0 runs on the calling thread and the others on std::threads
+// started per call (threads = 1 starts none); with one, the workers are its tasks
+// parallel_for(workers, task) (a single worker runs on the calling thread). Each column's
+// points and arithmetic do not depend on which worker computes it or where, so the result is
+// bit-identical for every thread count and executor (given a deterministic Problem::Evaluate).
+// An exception from Problem::Evaluate is a failed evaluation (ok = false, see below); any other
+// exception inside a worker (std::bad_alloc) ends that worker, the others finish, and the one
+// of the lowest worker index is rethrown to the caller.
 
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 
 #include "common/targeting/problem.h"
@@ -37,7 +43,14 @@ struct FiniteDifferenceOptions {
   enum Scheme { kForward, kCentral };
   Scheme scheme = kForward;     //!< difference formula (see the file comment)
   double relative_step = 1e-6;  //!< step / control scale [-], finite, in (0, 0.1]
-  int threads = 1;              //!< worker threads, >= 1
+  int threads = 1;              //!< workers (column partitions), >= 1
+
+  //! Executor: runs task(k) for every k in [0, count), possibly in parallel, and returns when
+  //! all have finished (it must not return, nor throw, while a task still runs); the tasks it is
+  //! given do not throw. A task it did not run is run on the calling thread afterwards.
+  using ParallelFor = std::function<void(int count, const std::function<void(int)>& task)>;
+  //! empty: the workers other than worker 0 run on std::threads started per call
+  ParallelFor parallel_for;
 
   //! True if every field is valid; otherwise false with *why (if not null) naming the field,
   //! the rule and the value.

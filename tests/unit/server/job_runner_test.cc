@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "common/mission/mission.h"
@@ -50,8 +51,10 @@ Job OptimisationJob(int max_iterations) {
 TEST(JobRunner, AnIterationLimitIsNotConvergedWithRowsFlightAndProgress) {
   const Job job = OptimisationJob(2);
   std::vector<targeting::IterationReport> reports;
-  const auto r = RunOptimisation(
-      job, "srv", 2, [&reports](const targeting::IterationReport& it) { reports.push_back(it); });
+  WorkerPool pool(2);
+  const auto r =
+      RunOptimisation(job, "srv", pool,
+                      [&reports](const targeting::IterationReport& it) { reports.push_back(it); });
   EXPECT_EQ(r.status(), "NOT_CONVERGED") << r.message();
   EXPECT_THAT(r.message(), HasSubstr("iteration limit 2 reached"));
   EXPECT_EQ(r.iterations(), 2);
@@ -75,7 +78,8 @@ TEST(JobRunner, AnIterationLimitIsNotConvergedWithRowsFlightAndProgress) {
 TEST(JobRunner, AStopRequestEndsTheOptimisationCancelledWithItsReason) {
   const Job job = OptimisationJob(50);
   int reports = 0;
-  const auto r = RunOptimisation(job, "srv", 1, [&](const targeting::IterationReport& it) {
+  WorkerPool pool(1);
+  const auto r = RunOptimisation(job, "srv", pool, [&](const targeting::IterationReport& it) {
     ++reports;
     if (it.iteration == 1) job.stop->Request(StopReason::kCancel);
   });
@@ -87,11 +91,38 @@ TEST(JobRunner, AStopRequestEndsTheOptimisationCancelledWithItsReason) {
   EXPECT_TRUE(r.has_flight());
 
   const Job other = OptimisationJob(50);
-  const auto s = RunOptimisation(other, "srv", 1, [&](const targeting::IterationReport&) {
+  const auto s = RunOptimisation(other, "srv", pool, [&](const targeting::IterationReport&) {
     other.stop->Request(StopReason::kShutdown);
   });
   EXPECT_EQ(s.status(), "CANCELLED");
   EXPECT_THAT(s.message(), StartsWith("server srv stopped while the job ran"));
+}
+
+// Two optimisations at once on one shared pool give the same bits as one alone on its own
+// threads: the pool changes where the columns are computed, not what.
+TEST(JobRunner, ConcurrentOptimisationsOnASharedPoolMatchOneAlone) {
+  const Job alone_job = OptimisationJob(2);
+  WorkerPool one(1);
+  const auto alone =
+      RunOptimisation(alone_job, "srv", one, [](const targeting::IterationReport&) {});
+  WorkerPool pool(2);
+  const Job a_job = OptimisationJob(2);
+  const Job b_job = OptimisationJob(2);
+  titan::Result a;
+  titan::Result b;
+  std::thread other(
+      [&] { b = RunOptimisation(b_job, "srv", pool, [](const targeting::IterationReport&) {}); });
+  a = RunOptimisation(a_job, "srv", pool, [](const targeting::IterationReport&) {});
+  other.join();
+  for (const titan::Result* r : {&a, &b}) {
+    EXPECT_EQ(r->status(), alone.status()) << r->message();
+    EXPECT_EQ(r->evaluations(), alone.evaluations());
+    EXPECT_EQ(r->objective(), alone.objective());
+    ASSERT_EQ(r->controls().size(), alone.controls().size());
+    for (std::size_t j = 0; j < alone.controls().size(); ++j) {
+      EXPECT_EQ(r->controls()[j].value(), alone.controls()[j].value()) << j;
+    }
+  }
 }
 
 TEST(JobRunner, ASimulationWithSeedsFliesThem) {

@@ -3,10 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "tests/unit/targeting/test_problems.h"
 
@@ -91,26 +97,118 @@ TEST(FiniteDifferenceJacobian, ForwardIsFirstOrderAndCentralSecondOrder) {
   EXPECT_LT(ec[5], 1e-8) << table.str();
 }
 
-TEST(FiniteDifferenceJacobian, IsBitIdenticalForAnyThreadCount) {
+// Test executors: the tasks in reverse order on the calling thread; each task on its own
+// std::thread; only the even tasks (the odd ones are left to FiniteDifferenceJacobian).
+void Reversed(int count, const std::function<void(int)>& task) {
+  for (int k = count - 1; k >= 0; --k) task(k);
+}
+void OnThreads(int count, const std::function<void(int)>& task) {
+  std::vector<std::thread> threads;
+  for (int k = 0; k < count; ++k) threads.emplace_back(task, k);
+  for (std::thread& t : threads) t.join();
+}
+void EvenOnly(int count, const std::function<void(int)>& task) {
+  for (int k = 0; k < count; k += 2) task(k);
+}
+
+TEST(FiniteDifferenceJacobian, IsBitIdenticalForAnyThreadCountAndExecutor) {
   const Hs071 p;
   const Eigen::VectorXd x = Eigen::Vector4d(1.5, 4.0, 3.5, 1.8);
   const Evaluation at_x = p.Evaluate(x);
+  const std::vector<std::pair<std::string, FiniteDifferenceOptions::ParallelFor>> executors{
+      {"own threads", {}},
+      {"reversed", Reversed},
+      {"on threads", OnThreads},
+      {"even only", EvenOnly}};
   for (FiniteDifferenceOptions::Scheme scheme :
        {FiniteDifferenceOptions::kForward, FiniteDifferenceOptions::kCentral}) {
     FiniteDifferenceOptions o;
     o.scheme = scheme;
     o.threads = 1;
     const FiniteDifferenceResult one = FiniteDifferenceJacobian(p, x, at_x, o);
-    for (int threads : {2, 3, 8}) {
-      o.threads = threads;
-      const FiniteDifferenceResult many = FiniteDifferenceJacobian(p, x, at_x, o);
-      EXPECT_EQ(many.evaluations, one.evaluations);
-      for (int j = 0; j < 4; ++j) {
-        EXPECT_EQ(many.d_objective(j), one.d_objective(j)) << threads << " " << j;
-        EXPECT_EQ(many.d_constraints(0, j), one.d_constraints(0, j)) << threads << " " << j;
-        EXPECT_EQ(many.d_constraints(1, j), one.d_constraints(1, j)) << threads << " " << j;
+    for (const auto& [name, executor] : executors) {
+      for (int threads : {2, 3, 8}) {
+        o.threads = threads;
+        // The executor is given one task per worker, min(threads, 4 controls).
+        int count = 0;
+        o.parallel_for = nullptr;
+        if (executor) {
+          o.parallel_for = [&count, &executor](int c, const std::function<void(int)>& task) {
+            count = c;
+            executor(c, task);
+          };
+        }
+        const FiniteDifferenceResult many = FiniteDifferenceJacobian(p, x, at_x, o);
+        if (executor) {
+          EXPECT_EQ(count, std::min(threads, 4)) << name;
+        }
+        EXPECT_TRUE(many.ok) << many.message;
+        EXPECT_EQ(many.evaluations, one.evaluations) << name << " " << threads;
+        for (int j = 0; j < 4; ++j) {
+          EXPECT_EQ(many.d_objective(j), one.d_objective(j)) << name << " " << threads << " " << j;
+          for (int i = 0; i < 2; ++i) {
+            EXPECT_EQ(many.d_constraints(i, j), one.d_constraints(i, j))
+                << name << " " << threads << " " << i << " " << j;
+          }
+        }
       }
     }
+  }
+}
+
+// One worker (threads = 1) runs on the calling thread without the executor.
+TEST(FiniteDifferenceJacobian, OneWorkerDoesNotUseTheExecutor) {
+  const Hs071 p;
+  const Eigen::VectorXd x = Eigen::Vector4d(1.5, 4.0, 3.5, 1.8);
+  FiniteDifferenceOptions o;
+  int calls = 0;
+  o.parallel_for = [&calls](int count, const std::function<void(int)>& task) {
+    ++calls;
+    for (int k = 0; k < count; ++k) task(k);
+  };
+  EXPECT_EQ(FiniteDifferenceJacobian(p, x, p.Evaluate(x), o).evaluations, 4);
+  EXPECT_EQ(calls, 0);
+  o.threads = 2;
+  EXPECT_EQ(FiniteDifferenceJacobian(p, x, p.Evaluate(x), o).evaluations, 4);
+  EXPECT_EQ(calls, 1);
+}
+
+// Evaluate throwing is a failed evaluation; an exception thrown elsewhere in a worker (here the
+// control list read while naming a failed column) reaches the caller once every worker is done.
+class ThrowsOutsideEvaluate : public Hs071 {
+ public:
+  Evaluation Evaluate(const Eigen::VectorXd& x) const override {
+    if (x(2) > 3.5) {
+      failing_ = true;
+      Evaluation e;
+      e.ok = false;
+      e.message = "no orbit";
+      return e;
+    }
+    return Hs071::Evaluate(x);
+  }
+  const std::vector<ControlInfo>& controls() const override {
+    if (failing_) throw std::runtime_error("control list unavailable");
+    return Hs071::controls();
+  }
+
+ private:
+  mutable std::atomic<bool> failing_{false};
+};
+
+TEST(FiniteDifferenceJacobian, AnExceptionOutsideEvaluateReachesTheCaller) {
+  const Eigen::VectorXd x = Eigen::Vector4d(1.5, 4.0, 3.5, 1.8);
+  for (const FiniteDifferenceOptions::ParallelFor& executor :
+       {FiniteDifferenceOptions::ParallelFor{}, FiniteDifferenceOptions::ParallelFor{OnThreads}}) {
+    const ThrowsOutsideEvaluate p;
+    const Evaluation at_x = p.Evaluate(x);
+    FiniteDifferenceOptions o;
+    o.threads = 4;
+    o.parallel_for = executor;
+    EXPECT_THAT(
+        [&] { FiniteDifferenceJacobian(p, x, at_x, o); },
+        ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("control list unavailable")));
+    EXPECT_EQ(p.calls(), 1 + 3);  // at_x and the other columns (the failing one is not counted)
   }
 }
 
