@@ -170,7 +170,7 @@ int RunTable6(int argc, const char* const* argv) {
         "FILE"},
        {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
        {"threads", true, "trajectory evaluations in parallel (default: 2)", "N"},
-       {"max-iterations", true, "iteration limit of each optimisation (default: 100)", "N"},
+       {"max-iterations", true, "iteration limit of each optimisation (default: 200)", "N"},
        {"fd-step", true,
         "central-difference step as a fraction of each control's scale (default: 1e-6)", "F"},
        {"json", false, "print one JSON object instead of the table", ""},
@@ -195,7 +195,7 @@ int RunTable6(int argc, const char* const* argv) {
   if (!(options.gradients.relative_step > 0.0) || options.gradients.relative_step > 0.1) {
     throw std::invalid_argument("option --fd-step: must be in (0, 0.1]");
   }
-  options.max_iterations = static_cast<int>(cl.GetInt("max-iterations", 100));
+  options.max_iterations = static_cast<int>(cl.GetInt("max-iterations", 200));
   if (options.max_iterations < 0) throw std::invalid_argument("option --max-iterations: >= 0");
 
   // The windy column's wind is --wind, the severe profile unless given.

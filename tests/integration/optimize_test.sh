@@ -10,6 +10,7 @@
 # Usage: optimize_test.sh BIN_DIR
 source "$(dirname "$0")/service_lib.sh"
 service_setup "$1" 53
+data="$(cd "$(dirname "$0")/../../data" && pwd)"
 id="optimize-test-$$"
 start_server "$id" --jobs 2 --threads 1
 
@@ -65,7 +66,8 @@ check(progress[-1]["state"] == "FINISHED", "last progress " + progress[-1]["stat
 check(all(b["evaluations"] > a["evaluations"] for a, b in zip(iterations, iterations[1:])),
       "evaluations do not grow")
 check(all(p["objective"] > 0 for p in iterations), "objective (margin, kg) not positive")
-check(len(r["controls"]) == 14 and len(r["constraints"]) == 9, "controls/constraints missing")
+check(len(r["controls"]) == len(local["controls"]) == 15 and len(r["constraints"]) == 9,
+      "controls/constraints missing")
 check(all("satisfied" in c for c in r["constraints"]), "constraints without satisfied")
 check(r["events"] and r["poi"]["time_s"] > 0, "no flight in the result")
 check(abs(r["objective_lb"] - r["margin_lb"]) < 1e-6, "objective is not the flown margin")
@@ -130,7 +132,7 @@ python3 - "$work/b.json" <<'PY' || fail "cancelled result"
 import json, sys
 r = json.load(open(sys.argv[1]))
 ok = (r["status"] == "CANCELLED" and r["message"].startswith("cancelled while running")
-      and len(r["controls"]) == 14)
+      and len(r["controls"]) == 15)
 print("cancelled: %s (%s)" % (r["status"], r["message"]))
 sys.exit(0 if ok else 1)
 PY
@@ -149,13 +151,17 @@ grep -q '"status": "CANCELLED"' "$work/c.json" || fail "the interrupted job was 
 echo "interrupted client: ok"
 
 # --- a client that dies: its optimisation is cancelled (cancel_on_disconnect)
-"$bin/client/titan-client" optimize --server "$id" --client-id od --request-id od-1 >/dev/null 2>"$work/d.progress" &
+# (a long job: the severe-wind 6-DOF optimisation with no iteration limit to speak of runs
+# for tens of seconds, longer than the server takes to notice the loss: 3 s of lease on an
+# idle machine, 18 s measured on a loaded one)
+"$bin/client/titan-client" optimize --server "$id" --client-id od --request-id od-1 \
+  --wind "$data/winds/severe.csv" --max-iterations 1000 >/dev/null 2>"$work/d.progress" &
 d_pid=$!
 wait_for_iteration "$work/d.progress"
 killed=$(date +%s.%N)
 kill -KILL "$d_pid"
 wait "$d_pid" 2>/dev/null || true
-wait_for_log_within "cancel of request od-1 (its client went away): running; the optimisation stops" 30
+wait_for_log_within "cancel of request od-1 (its client went away): running; the optimisation stops" 45
 wait_for_log_within "od-1: CANCELLED" 30
 echo "client gone: ok (cancelled $(python3 -c 'import sys, time; print("%.1f" % (time.time() - float(sys.argv[1])))' "$killed") s after the kill, to 0.1 s)"
 

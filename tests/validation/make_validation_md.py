@@ -93,7 +93,7 @@ def optimize(*args):
     return json.loads(run.stdout), run.stderr.count("iteration ")
 
 
-run6 = subprocess.run([top, "table6", "--json", "--threads", "2"], capture_output=True, text=True)
+run6 = subprocess.run([top, "table6", "--json", "--threads", "2", "--max-iterations", "200"], capture_output=True, text=True)
 if not run6.stdout:
     sys.exit("titan-top table6 failed: %s" % run6.stderr)
 table6 = json.loads(run6.stdout)
@@ -160,7 +160,7 @@ paper = [
     ("upper_stage_separation", "Stage II-upper-stage separation", 540.095),
 ]
 
-def table6_section(t):
+def table6_section(t, same_controls_gap):
     """The Table 6 section from `titan-top table6 --json`."""
     rows = {r["key"]: r for r in t["rows"]}
 
@@ -228,7 +228,7 @@ def table6_section(t):
             "  is what breaks max q (and in the wind q-beta and alpha at separation). The 6-DOF effects",
             "  the paper's bias stands for (inertias, cg offsets, the control response) are small here:",
             "  the same controls flown in 3-DOF and 6-DOF differ by %.1f lb (below). The transformation"
-            % (c6["margin_lb"] - c["margin_lb"]),
+            % same_controls_gap,
             "  of the relieved attitude into rates also leaves a residual (the figures above).",
             "- The absolute margins are far above the paper's for every method: the mission's stage I",
             "  burnout aim is a sizing estimate, and every optimum lowers it (the calm 6-DOF optimum: from",
@@ -300,7 +300,7 @@ L += ["", "## Table 5: conditions at POI (upper-stage separation)", "",
       "", "max alpha is over the whole flight after 10 s: the largest values come in stages I and II,",
       "where q is zero and the angle is meaningless for loads.",
       ]
-table6_lines, table6_rows = table6_section(table6)
+table6_lines, table6_rows = table6_section(table6, c6["margin_lb"] - c["margin_lb"])
 L += table6_lines
 L += [
       "", "## 6-DOF minus 3-DOF (same controls, calm)", "",
