@@ -223,9 +223,9 @@ int RunTable6(int argc, const char* const* argv) {
     // day-of-launch update of the prelaunch design); the calm one from the mission's controls.
     c3 = Optimise(three_classical, column == 0 ? three_classical.Seed() : cells[0][0].x, options,
                   "3-DOF classical, " + where);
-    // Its controls go to 6-DOF through the transformation below (the next row), not as they
-    // are: inside load relief its attitude is not their program.
-    // The classical flow's transformation of the 3-DOF attitude into open-loop rates.
+    // Its controls go to 6-DOF through the classical flow's transformation of the 3-DOF
+    // attitude into open-loop rates (the next row), not as they are: inside load relief its
+    // attitude is not their program.
     const targeting::ClassicalControls fitted =
         targeting::FitOpenLoopControls(classical, mission, three_classical.Fly(c3.x), c3.x);
     fits[column] = fitted;
