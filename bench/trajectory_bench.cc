@@ -29,10 +29,12 @@ void BM_Trajectory3Dof(benchmark::State& state) {
 BENCHMARK(BM_Trajectory3Dof)->Unit(benchmark::kMillisecond);
 
 // The force coefficients of one 3-DOF derivative pass (stage 0 aerodynamics: axial against
-// Mach, side and normal force over Mach x alpha x beta, monotone cubic with gradients), along
-// a path inside the grid (arg 0) or with alpha beyond the grid, clamped, as in the upper-stage
-// part of the flight (arg 1).
-void BM_AeroForceCoefficients(benchmark::State& state) {
+// Mach, side and normal force over Mach x alpha x beta, monotone cubic), along a path inside the
+// grid (arg 0) or with alpha beyond the grid, clamped, as in the upper-stage part of the flight
+// (arg 1): with gradients (EvaluateForces) or values only, the side and normal force tables
+// sharing the location of the query (ForceValues, what the 3-DOF flight uses).
+template <bool kValuesOnly>
+void AeroForcePath(benchmark::State& state) {
   const auto mission =
       titan::mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
   const auto& aero = mission.vehicle().model(titan::vehicle::Configuration::kStage0).aerodynamics;
@@ -41,27 +43,17 @@ void BM_AeroForceCoefficients(benchmark::State& state) {
   double s = 0.0;
   for (auto _ : state) {
     s = s > 1.0 ? 0.0 : s + 1e-4;
-    benchmark::DoNotOptimize(
-        aero.EvaluateForces(0.2 + 6.0 * s, alpha0 + 4.0 * deg * s, (3.0 - 5.0 * s) * deg));
+    const double mach = 0.2 + 6.0 * s, alpha = alpha0 + 4.0 * deg * s, beta = (3.0 - 5.0 * s) * deg;
+    if constexpr (kValuesOnly) {
+      benchmark::DoNotOptimize(aero.ForceValues(mach, alpha, beta));
+    } else {
+      benchmark::DoNotOptimize(aero.EvaluateForces(mach, alpha, beta));
+    }
   }
 }
+void BM_AeroForceCoefficients(benchmark::State& state) { AeroForcePath<false>(state); }
+void BM_AeroForceValues(benchmark::State& state) { AeroForcePath<true>(state); }
 BENCHMARK(BM_AeroForceCoefficients)->Arg(0)->Arg(1);
-
-// The same path through the value-only evaluation the 3-DOF flight uses (no partials; the side
-// and normal force tables share the location of the query).
-void BM_AeroForceValues(benchmark::State& state) {
-  const auto mission =
-      titan::mission::LoadMission(std::string(TITAN_DATA_DIR) + "/missions/titan4");
-  const auto& aero = mission.vehicle().model(titan::vehicle::Configuration::kStage0).aerodynamics;
-  const double deg = 0.017453292519943295;
-  const double alpha0 = state.range(0) == 0 ? -8.0 * deg : 12.0 * deg;
-  double s = 0.0;
-  for (auto _ : state) {
-    s = s > 1.0 ? 0.0 : s + 1e-4;
-    benchmark::DoNotOptimize(
-        aero.ForceValues(0.2 + 6.0 * s, alpha0 + 4.0 * deg * s, (3.0 - 5.0 * s) * deg));
-  }
-}
 BENCHMARK(BM_AeroForceValues)->Arg(0)->Arg(1);
 
 }  // namespace
