@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
+#include "client/report_units.h"
 #include "common/math/orbital_elements.h"
 #include "common/mission/wind_file.h"
 #include "common/util/data_paths.h"
@@ -12,22 +15,52 @@ namespace titan::client {
 
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kNmi = 1852.0;
-constexpr double kLb = 0.45359237;
-constexpr double kPsf = 47.880258980335843;
-
 struct Poi {
   double perigee_nmi, apogee_nmi, inclination_deg, raan_deg, arg_perigee_deg;
 };
 
 Poi PoiOf(const sim::FlightSample& s) {
   const auto el = math::OrbitalElementsFromState(s.p_I, s.v_I);
-  return {el.perigee_altitude / kNmi, el.apogee_altitude / kNmi, el.inclination * kDeg,
-          el.longitude_of_ascending_node * kDeg, el.argument_of_perigee * kDeg};
+  return {el.perigee_altitude / kNmi, el.apogee_altitude / kNmi, el.inclination * kDegPerRad,
+          el.longitude_of_ascending_node * kDegPerRad, el.argument_of_perigee * kDegPerRad};
 }
 
 }  // namespace
+
+std::vector<util::OptionSpec> FlightInputOptions(const char* default_wind) {
+  return {
+      {"mission", true, "mission directory (default: <data>/missions/titan4)", "DIR"},
+      {"wind", true,
+       std::string("wind file, CSV or TEXT:LIST sounding (default: <data>/") + default_wind + ")",
+       "FILE"},
+      {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"}};
+}
+
+std::vector<util::OptionSpec> SolverLimitOptions(int default_max_iterations) {
+  return {{"threads", true, "trajectory evaluations in parallel (default: 2)", "N"},
+          {"max-iterations", true,
+           "iteration limit (default: " + std::to_string(default_max_iterations) + ")", "N"},
+          {"fd-step", true,
+           "finite-difference step as a fraction of each control's scale (default: 1e-6)", "F"}};
+}
+
+void ReadSolverLimits(const util::CommandLine& cl, int default_max_iterations,
+                      targeting::SolverOptions* options) {
+  options->gradients.threads = static_cast<int>(cl.GetInt("threads", 2));
+  if (options->gradients.threads < 1 || options->gradients.threads > 64) {
+    throw std::invalid_argument("option --threads: must be in 1..64");
+  }
+  // Steps of 1e-6 of each control's scale by default (the solver's default); measured on the
+  // bundled calm problem, 1e-4 ended infeasible where 1e-6 converged (docs/validation.md).
+  options->gradients.relative_step = cl.GetDouble("fd-step", 1e-6);
+  if (!(options->gradients.relative_step > 0.0) || options->gradients.relative_step > 0.1) {
+    throw std::invalid_argument("option --fd-step: must be in (0, 0.1]");
+  }
+  options->max_iterations = static_cast<int>(cl.GetInt("max-iterations", default_max_iterations));
+  if (options->max_iterations < 0) throw std::invalid_argument("option --max-iterations: >= 0");
+}
+
+util::Json NumberOrNull(double v) { return std::isfinite(v) ? util::Json(v) : util::Json(); }
 
 FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir,
                               const char* default_wind) {
@@ -66,7 +99,7 @@ util::Json ConstraintRowsJson(const std::vector<targeting::ConstraintRow>& rows)
     util::Json c = util::Json::Object();
     c["name"] = row.name;
     c["unit"] = row.unit;
-    c["value"] = std::isfinite(row.value) ? util::Json(row.value) : util::Json();
+    c["value"] = NumberOrNull(row.value);
     if (std::isfinite(row.lower)) c["lower"] = row.lower;
     if (std::isfinite(row.upper)) c["upper"] = row.upper;
     c["satisfied"] = row.satisfied;
@@ -100,13 +133,13 @@ util::Json FlightJson(const sim::FlightResult& r, const std::string& model,
   j["poi"] = std::move(pj);
   j["margin_lb"] = r.margin / kLb;
   j["max_q_psf"] = r.max_dynamic_pressure / kPsf;
-  j["max_qalpha_psf_deg"] = r.max_q_alpha / kPsf * kDeg;
-  j["max_qbeta_psf_deg"] = r.max_q_beta / kPsf * kDeg;
+  j["max_qalpha_psf_deg"] = r.max_q_alpha / kPsf * kDegPerRad;
+  j["max_qbeta_psf_deg"] = r.max_q_beta / kPsf * kDegPerRad;
   if (model == "6dof") {
-    j["max_alpha_deg"] = r.max_alpha * kDeg;
-    j["max_beta_deg"] = r.max_beta * kDeg;
-    j["max_deflection_deg"] = r.max_deflection * kDeg;
-    j["max_attitude_error_deg"] = r.max_attitude_error * kDeg;
+    j["max_alpha_deg"] = r.max_alpha * kDegPerRad;
+    j["max_beta_deg"] = r.max_beta * kDegPerRad;
+    j["max_deflection_deg"] = r.max_deflection * kDegPerRad;
+    j["max_attitude_error_deg"] = r.max_attitude_error * kDegPerRad;
     j["max_quaternion_norm_error"] = r.max_quaternion_norm_error;
   }
   j["steps"] = static_cast<double>(r.steps);
@@ -127,8 +160,8 @@ void PrintFlightReport(const sim::FlightResult& r) {
   std::printf(
       "Stage II propellant margin %.1f lb; max q %.1f psf; max |q alpha| %.0f psf deg; "
       "max |q beta| %.0f psf deg\n",
-      r.margin / kLb, r.max_dynamic_pressure / kPsf, r.max_q_alpha / kPsf * kDeg,
-      r.max_q_beta / kPsf * kDeg);
+      r.margin / kLb, r.max_dynamic_pressure / kPsf, r.max_q_alpha / kPsf * kDegPerRad,
+      r.max_q_beta / kPsf * kDegPerRad);
   std::printf("%lld steps, %lld derivative evaluations\n", r.steps, r.derivative_evaluations);
 }
 

@@ -9,6 +9,7 @@
 #include "common/mission/mission.h"
 #include "common/sim/flight3dof.h"
 #include "common/targeting/solution_table.h"
+#include "common/targeting/solver.h"
 #include "common/util/command_line.h"
 #include "common/util/json.h"
 
@@ -21,6 +22,21 @@ struct FlightInputs {
   environment::WindProfile wind;
   std::string wind_file;
 };
+//! The option specs of LoadFlightInputs: --mission, --wind (default_wind under the data
+//! directory) and --data.
+std::vector<util::OptionSpec> FlightInputOptions(const char* default_wind = "winds/calm.csv");
+
+//! The option specs of ReadSolverLimits.
+std::vector<util::OptionSpec> SolverLimitOptions(int default_max_iterations);
+
+//! --threads (1..64, default 2), --fd-step (in (0, 0.1], default 1e-6) and --max-iterations
+//! (>= 0) into options; throws std::invalid_argument naming the option.
+void ReadSolverLimits(const util::CommandLine& cl, int default_max_iterations,
+                      targeting::SolverOptions* options);
+
+//! v, or null where it is not finite (JSON has no infinity or NaN).
+util::Json NumberOrNull(double v);
+
 FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir,
                               const char* default_wind = "winds/calm.csv");
 

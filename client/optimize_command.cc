@@ -13,6 +13,7 @@
 #include <string>
 
 #include "client/flight_report.h"
+#include "client/report_units.h"
 #include "client/top_commands.h"
 #include "common/mission/mission.h"
 #include "common/sim/flight6dof.h"
@@ -24,38 +25,26 @@
 
 namespace titan::client {
 
-namespace {
-
-constexpr double kLb = 0.45359237;
-
-}  // namespace
-
 int RunOptimize(int argc, const char* const* argv) {
-  const util::CommandLine cl(
-      argc, argv, 2,
-      {{"mission", true, "mission directory (default: <data>/missions/titan4)", "DIR"},
-       {"wind", true, "wind file, CSV or TEXT:LIST sounding (default: <data>/winds/calm.csv)",
-        "FILE"},
-       {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
-       {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
-       {"form", true,
-        "load constraints: loads (q-alpha, q-beta) or classical (|alpha|, |beta| over load "
-        "relief; default: loads)",
-        "NAME"},
-       {"seeds", true, "JSON file {\"controls\": {name: value}} (default: the mission's)", "FILE"},
-       {"gradients", true, "central or forward finite differences (default: central)", "NAME"},
-       {"algorithm", true,
-        "slsqp (SQP) or auglag (augmented Lagrangian around L-BFGS, a slower cross-check; "
-        "default: slsqp)",
-        "NAME"},
-       {"threads", true, "trajectory evaluations in parallel (default: 2)", "N"},
-       {"max-iterations", true, "iteration limit (default: 50)", "N"},
-       {"fd-step", true,
-        "finite-difference step as a fraction of each control's scale (default: "
-        "1e-6)",
-        "F"},
-       {"json", false, "print one JSON object instead of the report", ""},
-       {"help", false, "show this help", ""}});
+  std::vector<util::OptionSpec> specs = FlightInputOptions();
+  const std::vector<util::OptionSpec> own = {
+      {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
+      {"form", true,
+       "load constraints: loads (q-alpha, q-beta) or classical (|alpha|, |beta| over load "
+       "relief; default: loads)",
+       "NAME"},
+      {"seeds", true, "JSON file {\"controls\": {name: value}} (default: the mission's)", "FILE"},
+      {"gradients", true, "central or forward finite differences (default: central)", "NAME"},
+      {"algorithm", true,
+       "slsqp (SQP) or auglag (augmented Lagrangian around L-BFGS, a slower cross-check; "
+       "default: slsqp)",
+       "NAME"},
+      {"json", false, "print one JSON object instead of the report", ""},
+      {"help", false, "show this help", ""}};
+  specs.insert(specs.end(), own.begin(), own.end());
+  const auto limits = SolverLimitOptions(50);
+  specs.insert(specs.end() - 2, limits.begin(), limits.end());
+  const util::CommandLine cl(argc, argv, 2, specs);
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top optimize [OPTIONS]\n\n" << cl.OptionsHelp();
     return 0;
@@ -88,18 +77,7 @@ int RunOptimize(int argc, const char* const* argv) {
   } else {
     throw std::invalid_argument("option --algorithm: '" + algorithm + "' is not slsqp or auglag");
   }
-  options.gradients.threads = static_cast<int>(cl.GetInt("threads", 2));
-  // Steps of 1e-6 of each control's scale by default (the solver's default); measured on the
-  // bundled calm problem, 1e-4 ended infeasible where 1e-6 converged (docs/validation.md).
-  options.gradients.relative_step = cl.GetDouble("fd-step", 1e-6);
-  if (!(options.gradients.relative_step > 0.0) || options.gradients.relative_step > 0.1) {
-    throw std::invalid_argument("option --fd-step: must be in (0, 0.1]");
-  }
-  if (options.gradients.threads < 1 || options.gradients.threads > 64) {
-    throw std::invalid_argument("option --threads: must be in 1..64");
-  }
-  options.max_iterations = static_cast<int>(cl.GetInt("max-iterations", 50));
-  if (options.max_iterations < 0) throw std::invalid_argument("option --max-iterations: >= 0");
+  ReadSolverLimits(cl, 50, &options);
 
   const FlightInputs inputs = LoadFlightInputs(cl, TITAN_DATA_DIR);
   const mission::Mission& mission = inputs.mission;
@@ -148,9 +126,8 @@ int RunOptimize(int argc, const char* const* argv) {
     j["termination"] = termination;
     j["termination_message"] = summary.termination_message;
     // JSON has no infinity: a rank-deficient Jacobian's condition number is null.
-    auto finite_or_null = [](double v) { return std::isfinite(v) ? util::Json(v) : util::Json(); };
-    j["condition_before"] = finite_or_null(summary.condition_before);
-    j["condition_after"] = finite_or_null(summary.condition_after);
+    j["condition_before"] = NumberOrNull(summary.condition_before);
+    j["condition_after"] = NumberOrNull(summary.condition_after);
     std::cout << j.Dump() << "\n";
   } else {
     std::printf("Mission %s, wind %s, %s, %s differences\n\n", mission.name().c_str(),

@@ -2,20 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "client/report_units.h"
+
 namespace titan::client {
-
-namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kNmi = 1852.0;
-constexpr double kLb = 0.45359237;
-constexpr double kPsf = 47.880258980335843;
-
-}  // namespace
 
 int ExitCodeOf(const std::string& status) {
   if (status == "CONVERGED" || status == "SIMULATED") return 0;
@@ -30,7 +22,8 @@ void WriteHistoryCsv(const titan::Result& result, const std::string& path) {
   std::fprintf(f, "t_s,altitude_m,mach,q_pa,alpha_deg,beta_deg,thrust_n,mass_kg\n");
   for (const auto& h : result.history()) {
     std::fprintf(f, "%.3f,%.3f,%.6f,%.3f,%.6f,%.6f,%.3f,%.3f\n", h.t_s(), h.altitude_m(), h.mach(),
-                 h.q_pa(), h.alpha_rad() * kDeg, h.beta_rad() * kDeg, h.thrust_n(), h.mass_kg());
+                 h.q_pa(), h.alpha_rad() * kDegPerRad, h.beta_rad() * kDegPerRad, h.thrust_n(),
+                 h.mass_kg());
   }
   const bool ok = std::fflush(f) == 0 && !std::ferror(f);
   if (std::fclose(f) != 0 || !ok) {
@@ -60,17 +53,17 @@ util::Json ResultJson(const titan::Result& r, const ClientTimings& timings) {
     pj["time_s"] = p.time_s();
     pj["perigee_alt_nmi"] = p.perigee_altitude_m() / kNmi;
     pj["apogee_alt_nmi"] = p.apogee_altitude_m() / kNmi;
-    pj["inclination_deg"] = p.inclination_rad() * kDeg;
-    pj["raan_deg"] = p.node_rad() * kDeg;
-    pj["arg_perigee_deg"] = p.arg_perigee_rad() * kDeg;
+    pj["inclination_deg"] = p.inclination_rad() * kDegPerRad;
+    pj["raan_deg"] = p.node_rad() * kDegPerRad;
+    pj["arg_perigee_deg"] = p.arg_perigee_rad() * kDegPerRad;
     pj["radius_m"] = p.radius_m();
     pj["speed_mps"] = p.speed_mps();
-    pj["flight_path_angle_deg"] = p.flight_path_angle_rad() * kDeg;
+    pj["flight_path_angle_deg"] = p.flight_path_angle_rad() * kDegPerRad;
     j["poi"] = std::move(pj);
     j["margin_lb"] = r.margin_kg() / kLb;
     j["max_q_psf"] = r.max_q_pa() / kPsf;
-    j["max_qalpha_psf_deg"] = r.max_q_alpha_pa_rad() / kPsf * kDeg;
-    j["max_qbeta_psf_deg"] = r.max_q_beta_pa_rad() / kPsf * kDeg;
+    j["max_qalpha_psf_deg"] = r.max_q_alpha_pa_rad() / kPsf * kDegPerRad;
+    j["max_qbeta_psf_deg"] = r.max_q_beta_pa_rad() / kPsf * kDegPerRad;
   }
   util::Json controls = util::Json::Array();
   for (const auto& c : r.controls()) {
@@ -108,8 +101,8 @@ util::Json ResultJson(const titan::Result& r, const ClientTimings& timings) {
       hj["altitude_m"] = h.altitude_m();
       hj["mach"] = h.mach();
       hj["q_pa"] = h.q_pa();
-      hj["alpha_deg"] = h.alpha_rad() * kDeg;
-      hj["beta_deg"] = h.beta_rad() * kDeg;
+      hj["alpha_deg"] = h.alpha_rad() * kDegPerRad;
+      hj["beta_deg"] = h.beta_rad() * kDegPerRad;
       hj["thrust_n"] = h.thrust_n();
       hj["mass_kg"] = h.mass_kg();
       rows.push_back(std::move(hj));
@@ -166,13 +159,14 @@ void PrintReport(const titan::Result& r, std::FILE* out) {
                "deg,\n  node %.3f deg, argument of perigee %.3f deg, radius %.1f m, speed %.3f "
                "m/s,\n  flight-path angle %.4f deg\n",
                p.time_s(), p.perigee_altitude_m() / kNmi, p.apogee_altitude_m() / kNmi,
-               p.inclination_rad() * kDeg, p.node_rad() * kDeg, p.arg_perigee_rad() * kDeg,
-               p.radius_m(), p.speed_mps(), p.flight_path_angle_rad() * kDeg);
+               p.inclination_rad() * kDegPerRad, p.node_rad() * kDegPerRad,
+               p.arg_perigee_rad() * kDegPerRad, p.radius_m(), p.speed_mps(),
+               p.flight_path_angle_rad() * kDegPerRad);
   std::fprintf(out,
                "Stage II propellant margin %.1f lb; max q %.1f psf; max |q alpha| %.0f psf deg; "
                "max |q beta| %.0f psf deg\n",
-               r.margin_kg() / kLb, r.max_q_pa() / kPsf, r.max_q_alpha_pa_rad() / kPsf * kDeg,
-               r.max_q_beta_pa_rad() / kPsf * kDeg);
+               r.margin_kg() / kLb, r.max_q_pa() / kPsf, r.max_q_alpha_pa_rad() / kPsf * kDegPerRad,
+               r.max_q_beta_pa_rad() / kPsf * kDegPerRad);
   std::fprintf(out, "%d evaluation(s); queued %.3f s, ran %.3f s on the server\n", r.evaluations(),
                r.queue_s(), r.run_s());
 }

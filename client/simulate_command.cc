@@ -27,18 +27,16 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 }  // namespace
 
 int RunSimulate(int argc, const char* const* argv) {
-  const util::CommandLine cl(
-      argc, argv, 2,
-      {{"mission", true, "mission directory (default: <data>/missions/titan4)", "DIR"},
-       {"wind", true, "wind file, CSV or TEXT:LIST sounding (default: <data>/winds/calm.csv)",
-        "FILE"},
-       {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
-       {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
-       {"integrator", true, "rkl3, rk4 or cvodes (the tight reference; default: rkl3)", "NAME"},
-       {"step", true, "integration step [s] (default: 0.5)", "S"},
-       {"history", true, "write the time history (one row per step) to this CSV file", "FILE"},
-       {"json", false, "print one JSON object instead of the report", ""},
-       {"help", false, "show this help", ""}});
+  std::vector<util::OptionSpec> specs = FlightInputOptions();
+  const std::vector<util::OptionSpec> own = {
+      {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
+      {"integrator", true, "rkl3, rk4 or cvodes (the tight reference; default: rkl3)", "NAME"},
+      {"step", true, "integration step [s] (default: 0.5)", "S"},
+      {"history", true, "write the time history (one row per step) to this CSV file", "FILE"},
+      {"json", false, "print one JSON object instead of the report", ""},
+      {"help", false, "show this help", ""}};
+  specs.insert(specs.end(), own.begin(), own.end());
+  const util::CommandLine cl(argc, argv, 2, specs);
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top simulate [OPTIONS]\n\n" << cl.OptionsHelp();
     return 0;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "client/client_commands.h"
+#include "client/report_units.h"
 #include "client/request_builder.h"
 #include "client/request_session.h"
 #include "client/result_report.h"
@@ -50,8 +51,6 @@ util::Json ProgressJson(const titan::Progress& p, double received_s) {
   j["received_s"] = received_s;
   return j;
 }
-
-constexpr double kLb = 0.45359237;
 
 std::string ProgressLine(const titan::Progress& p, bool optimize) {
   char line[256];

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "client/flight_report.h"
+#include "client/report_units.h"
 #include "client/top_commands.h"
 #include "common/gnc/autopilot.h"
 #include "common/sim/autopilot_schedule_design.h"
@@ -35,7 +36,6 @@ namespace titan::client {
 
 namespace {
 
-constexpr double kLb = 0.45359237;
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 // One method in one wind.
@@ -129,8 +129,6 @@ void JudgeIn6Dof(const mission::Mission& mission, const targeting::TrajectoryPro
   }
 }
 
-util::Json NumberOrNull(double v) { return std::isfinite(v) ? util::Json(v) : util::Json(); }
-
 util::Json CellJson(const Cell& c) {
   util::Json j = util::Json::Object();
   j["termination"] = c.termination;
@@ -161,20 +159,12 @@ std::string Figure(double v) {
 }  // namespace
 
 int RunTable6(int argc, const char* const* argv) {
-  const util::CommandLine cl(
-      argc, argv, 2,
-      {{"mission", true, "mission directory (default: <data>/missions/titan4)", "DIR"},
-       {"wind", true,
-        "the wind of the 'with winds' column, CSV or TEXT:LIST sounding (default: "
-        "<data>/winds/severe.csv)",
-        "FILE"},
-       {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
-       {"threads", true, "trajectory evaluations in parallel (default: 2)", "N"},
-       {"max-iterations", true, "iteration limit of each optimisation (default: 200)", "N"},
-       {"fd-step", true,
-        "central-difference step as a fraction of each control's scale (default: 1e-6)", "F"},
-       {"json", false, "print one JSON object instead of the table", ""},
-       {"help", false, "show this help", ""}});
+  std::vector<util::OptionSpec> specs = FlightInputOptions("winds/severe.csv");
+  const auto limits = SolverLimitOptions(200);
+  specs.insert(specs.end(), limits.begin(), limits.end());
+  specs.push_back({"json", false, "print one JSON object instead of the table", ""});
+  specs.push_back({"help", false, "show this help", ""});
+  const util::CommandLine cl(argc, argv, 2, specs);
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top table6 [OPTIONS]\n\n"
                  "Runs the paper's Table 6 (four optimisations and a simulation in each "
@@ -187,16 +177,7 @@ int RunTable6(int argc, const char* const* argv) {
   }
   targeting::SolverOptions options;
   options.gradients.scheme = targeting::FiniteDifferenceOptions::kCentral;
-  options.gradients.threads = static_cast<int>(cl.GetInt("threads", 2));
-  if (options.gradients.threads < 1 || options.gradients.threads > 64) {
-    throw std::invalid_argument("option --threads: must be in 1..64");
-  }
-  options.gradients.relative_step = cl.GetDouble("fd-step", 1e-6);
-  if (!(options.gradients.relative_step > 0.0) || options.gradients.relative_step > 0.1) {
-    throw std::invalid_argument("option --fd-step: must be in (0, 0.1]");
-  }
-  options.max_iterations = static_cast<int>(cl.GetInt("max-iterations", 200));
-  if (options.max_iterations < 0) throw std::invalid_argument("option --max-iterations: >= 0");
+  ReadSolverLimits(cl, 200, &options);
 
   // The windy column's wind is --wind, the severe profile unless given.
   const FlightInputs inputs = LoadFlightInputs(cl, TITAN_DATA_DIR, "winds/severe.csv");
