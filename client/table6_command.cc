@@ -15,7 +15,6 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -256,8 +255,8 @@ int RunTable6(int argc, const char* const* argv) {
       util::Json o = util::Json::Object();
       o["segments"] = f.segments_fitted;
       o["clamped"] = f.clamped;
-      o["max_pitch_error_deg"] = f.max_pitch_error * 180.0 / std::numbers::pi;
-      o["max_yaw_error_deg"] = f.max_yaw_error * 180.0 / std::numbers::pi;
+      o["max_pitch_error_deg"] = f.max_pitch_error * kDegPerRad;
+      o["max_yaw_error_deg"] = f.max_yaw_error * kDegPerRad;
       fit.push_back(std::move(o));
     }
     j["classical_fit"] = std::move(fit);
@@ -300,8 +299,8 @@ int RunTable6(int argc, const char* const* argv) {
         "\n%s: the 3-DOF attitude turned into open-loop rates over %d segments, largest "
         "residual pitch %.3f deg, yaw %.3f deg, %d values clamped to their bounds",
         column == 0 ? "No winds" : "With winds", fits[column].segments_fitted,
-        fits[column].max_pitch_error * 180.0 / std::numbers::pi,
-        fits[column].max_yaw_error * 180.0 / std::numbers::pi, fits[column].clamped);
+        fits[column].max_pitch_error * kDegPerRad, fits[column].max_yaw_error * kDegPerRad,
+        fits[column].clamped);
   }
   std::printf("\n\n%.1f s in all\n", wall);
   return all_converged ? 0 : 1;
