@@ -105,6 +105,10 @@ std::optional<titan::Result> RequestSession::Poll(
     }
   }
   if (found) {
+    // A durable result (a repeated request id) can arrive before the request itself has been
+    // delivered: let the request reach the server (which logs and re-answers the repeat) before
+    // its instance is dropped. Normally it was acknowledged long ago and this returns at once.
+    request_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
     // Answered: the request's instance is no longer needed on either side.
     titan::TargetingRequest key;
     key.request_id(request_id_);

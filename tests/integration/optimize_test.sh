@@ -95,7 +95,7 @@ client optimize --client-id oa --request-id oa-1 --model 3dof --max-iterations 3
   --out "$work/a2.json" >/dev/null 2>&1
 set -e
 [ "$(grep -c 'oa-1: running optimize' "$work/server.log")" -eq 1 ] || fail "oa-1 ran twice"
-grep -q "oa-1: repeated by client oa" "$work/server.log" || fail "no repeat in the log"
+wait_for_log "oa-1: repeated by client oa"
 python3 -c '
 import json, sys
 a, b = (json.load(open(sys.argv[i])) for i in (1, 2))

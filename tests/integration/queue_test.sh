@@ -33,7 +33,7 @@ echo "cancel of a queued job: ok"
 client --client-id qa --request-id qa-1 >"$work/a2.json" 2>/dev/null || fail "repeat exited $?"
 grep -q '"status": "SIMULATED"' "$work/a2.json" || fail "the repeat was not answered SIMULATED"
 [ "$(grep -c 'qa-1: running simulate' "$work/server.log")" -eq 1 ] || fail "qa-1 ran twice"
-grep -q "qa-1: repeated by client qa" "$work/server.log" || fail "no repeat in the log"
+wait_for_log "qa-1: repeated by client qa"
 python3 -c '
 import json, sys
 a, b = (json.load(open(sys.argv[i])) for i in (1, 2))
