@@ -218,7 +218,7 @@ AtmosphereState AtmosphereFit::EvaluateBand(const Band& band, double altitude) c
   return s;
 }
 
-AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
+void AtmosphereFit::CheckAltitude(double altitude) const {
   if (!std::isfinite(altitude)) {
     throw std::invalid_argument("AtmosphereFit: altitude must be finite, got " +
                                 FormatAltitude(altitude) + " m");
@@ -227,7 +227,9 @@ AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
     throw std::out_of_range("AtmosphereFit: altitude " + FormatAltitude(altitude) +
                             " m is below the model's lower limit of -5000 m");
   }
-  if (altitude >= StandardAtmosphere1976::kLayeredTopAltitude) return exact_.Evaluate(altitude);
+}
+
+const AtmosphereFit::Band& AtmosphereFit::BandOf(double altitude) const {
   // Band i holds [edges_[i], edges_[i + 1]); a bucket holds at most one join.
   const auto bucket =
       std::min(static_cast<std::size_t>((altitude - StandardAtmosphere1976::kMinAltitude) *
@@ -235,7 +237,37 @@ AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
                band_index_.size() - 1);
   std::size_t i = band_index_[bucket];
   if (altitude >= bands_[i].top) ++i;
-  return EvaluateBand(bands_[i], altitude);
+  return bands_[i];
+}
+
+AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
+  CheckAltitude(altitude);
+  if (altitude >= StandardAtmosphere1976::kLayeredTopAltitude) return exact_.Evaluate(altitude);
+  return EvaluateBand(BandOf(altitude), altitude);
+}
+
+double AtmosphereFit::DensityCurvature(double altitude) const {
+  CheckAltitude(altitude);
+  if (altitude >= StandardAtmosphere1976::kLayeredTopAltitude) {
+    constexpr double kStep = 1.0;  // [m]
+    return (exact_.Evaluate(altitude + kStep).ddensity_dh -
+            exact_.Evaluate(std::max(altitude - kStep, StandardAtmosphere1976::kLayeredTopAltitude))
+                .ddensity_dh) /
+           (altitude + kStep -
+            std::max(altitude - kStep, StandardAtmosphere1976::kLayeredTopAltitude));
+  }
+  const Band& band = BandOf(altitude);
+  const double x = (altitude - band.mid) * band.inv_half;
+  // ln(rho) = P(x): rho'' = rho (P'' + P'^2) (per m^2 through inv_half).
+  double value = 0.0, slope = 0.0, curvature = 0.0;
+  for (int k = kDegree; k >= 0; --k) {
+    curvature = curvature * x + 2.0 * slope;
+    slope = slope * x + value;
+    value = value * x + band.value[static_cast<std::size_t>(k)][1];
+  }
+  const double d1 = slope * band.inv_half;
+  const double d2 = curvature * band.inv_half * band.inv_half;
+  return std::exp(value) * (d2 + d1 * d1);
 }
 
 AtmosphereFitReport AtmosphereFit::Report() const {

@@ -61,6 +61,12 @@ class AtmosphereFit {
   //! std::out_of_range below -5000 m; both messages name the altitude.
   AtmosphereState Evaluate(double altitude) const;
 
+  //! d^2(rho)/dh^2 [kg/m^5] of the fit at geometric altitude [m] (the altitude derivative of
+  //! Evaluate's ddensity_dh, for the variational equations): from the polynomials below 86 km;
+  //! above, a central difference of the exact model's ddensity_dh over +-1 m. Same input rules
+  //! as Evaluate.
+  double DensityCurvature(double altitude) const;
+
   //! Errors against the exact model on a uniform 2.5 m grid from -4998.75 m to 85998.75 m (none
   //! of it on a fitting point), and the value jumps at the band joins. Costs about 36 000
   //! evaluations of both models.
@@ -81,6 +87,8 @@ class AtmosphereFit {
   };
 
   AtmosphereState EvaluateBand(const Band& band, double altitude) const;
+  const Band& BandOf(double altitude) const;  // the band holding a checked altitude < 86 km
+  void CheckAltitude(double altitude) const;
 
   StandardAtmosphere1976 exact_;
   std::vector<double> edges_;  // size bands_.size() + 1

@@ -100,6 +100,26 @@ WindSample WindProfile::Interpolate(double altitude) const {
   return sample;
 }
 
+Eigen::Vector3d WindProfile::Curvature(double altitude) const {
+  if (!std::isfinite(altitude)) {
+    throw std::invalid_argument("WindProfile::Curvature: altitude must be finite (got " +
+                                Str(altitude) + " m)");
+  }
+  if (method_ == WindInterpolation::kLinear || altitude < altitude_.front() ||
+      altitude > altitude_.back()) {
+    return Eigen::Vector3d::Zero();
+  }
+  const std::size_t i = math::FindInterval(altitude_, altitude);
+  const double h = altitude_[i + 1] - altitude_[i];
+  const double t = (altitude - altitude_[i]) / h;
+  // Second derivatives of the cubic Hermite basis in t.
+  const double h00 = 12.0 * t - 6.0, h10 = 6.0 * t - 4.0, h01 = 6.0 - 12.0 * t, h11 = 6.0 * t - 2.0;
+  const auto second = [&](const std::vector<double>& y, const std::vector<double>& d) {
+    return (h00 * y[i] + h10 * h * d[i] + h01 * y[i + 1] + h11 * h * d[i + 1]) / (h * h);
+  };
+  return {second(north_, north_slope_), second(east_, east_slope_), 0.0};
+}
+
 WindSample WindProfile::Evaluate(double altitude, WindSlope slope) const {
   if (!std::isfinite(altitude)) {
     throw std::invalid_argument("WindProfile::Evaluate: altitude must be finite (got " +

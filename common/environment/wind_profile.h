@@ -64,6 +64,12 @@ class WindProfile {
   //! std::invalid_argument if altitude is not finite.
   WindSample Evaluate(double altitude, WindSlope slope = WindSlope::kInterpolant) const;
 
+  //! d^2(wind_L)/d(altitude)^2 [1/(m s)] of the interpolant at geometric altitude [m] (the
+  //! altitude derivative of Evaluate's kInterpolant slope, for the variational equations): zero
+  //! for linear interpolation and outside the rows. Throws std::invalid_argument if altitude is
+  //! not finite.
+  Eigen::Vector3d Curvature(double altitude) const;
+
   const std::vector<WindRow>& rows() const { return rows_; }  //!< the rows as given
   WindInterpolation method() const { return method_; }        //!< the interpolation method
 

@@ -116,6 +116,7 @@ class AscentModes {
   //! Why the flight failed (guidance without solution, depletion, ground impact); empty if not.
   //! The message is built only here.
   std::string guidance_failure() const;
+  const gnc::OpenLoopSchedule& schedule() const { return schedule_; }  //!< stage 0 rates
   const mission::Mission& mission() const { return mission_; }
   const vehicle::Vehicle& vehicle() const { return vehicle_; }
 

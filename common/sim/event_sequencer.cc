@@ -74,7 +74,8 @@ namespace {
 template <class Integrator, class Options>
 SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, HybridSystem& system,
                                double t0, Eigen::VectorXd x0, const std::vector<EventSpec>& specs,
-                               double t_max, const StepObserver& observer) {
+                               double t_max, const StepObserver& observer,
+                               SequenceListener* listener) {
   ValidateEventSpecs(specs, system);
   if (!std::isfinite(t0) || !std::isfinite(t_max) || t_max < t0) {
     throw std::invalid_argument("RunSequence: t0 and t_max must be finite with t_max >= t0");
@@ -101,6 +102,7 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
   auto fire = [&](std::size_t i) {
     EventRecord record{specs[i].name, t, x, {}};
     system.OnEvent(specs[i].name, t, x);
+    if (listener != nullptr) listener->OnEventFired(specs[i].name, t, x);
     record.x_after = x;
     out.events.push_back(std::move(record));
     fired[i] = true;
@@ -127,7 +129,9 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
     return s.armed_by.empty() || fired[index.find(s.armed_by)->second];
   };
 
-  std::vector<std::size_t> condition_spec;  // StopConditions::events index -> spec index
+  std::vector<std::size_t> condition_spec;   // StopConditions::events index -> spec index
+  std::vector<ScheduledOrigin> origins;      // for the listener: one per scheduled time
+  std::vector<std::string_view> conditions;  // for the listener: one per condition event
   // Reused from one propagation to the next (their storage is kept).
   StopConditions stop;
   std::vector<double> breaks;
@@ -142,7 +146,14 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
       if (fired[i]) continue;
       const auto& s = specs[i];
       if (s.kind != TriggerKind::kCondition) {
-        if (!std::isnan(due[i]) && due[i] > t) stop.scheduled_times.push_back(due[i]);
+        if (!std::isnan(due[i]) && due[i] > t) {
+          stop.scheduled_times.push_back(due[i]);
+          if (listener != nullptr) {
+            origins.push_back(s.kind == TriggerKind::kAfterEvent
+                                  ? ScheduledOrigin{ScheduledOrigin::kAfterEvent, s.after}
+                                  : ScheduledOrigin{});
+          }
+        }
         continue;
       }
       if (!armed_from(s)) continue;
@@ -158,8 +169,10 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
         };
         event.direction = s.direction;
         condition_spec.push_back(i);
+        if (listener != nullptr) conditions.push_back(s.condition);
       } else {
         stop.scheduled_times.push_back(s.armed_time);  // land there and arm it
+        if (listener != nullptr) origins.emplace_back();
       }
     }
     stop.events.resize(events);
@@ -168,7 +181,14 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
     stop.scheduled_times.insert(stop.scheduled_times.end(), breaks.begin(), breaks.end());
 
     if constexpr (std::is_same_v<Integrator, Propagator>) {
-      integrator.Propagate(options, system, t, x, stop, observer, r);
+      if (listener != nullptr) {
+        origins.resize(stop.scheduled_times.size(),
+                       ScheduledOrigin{ScheduledOrigin::kBreakTime, {}});
+        listener->BeginPropagation(stop, origins, conditions);
+        origins.clear();
+        conditions.clear();
+      }
+      integrator.Propagate(options, system, t, x, stop, observer, r, listener);
     } else {
       r = integrator.Propagate(options, system, t, x, stop, observer);
     }
@@ -204,16 +224,18 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
 
 SequenceResult RunSequence(const PropagatorOptions& options, HybridSystem& system, double t0,
                            Eigen::VectorXd x0, const std::vector<EventSpec>& specs, double t_max,
-                           const StepObserver& observer) {
+                           const StepObserver& observer, SequenceListener* listener) {
   Propagator propagator;
-  return RunSequenceWith(propagator, options, system, t0, std::move(x0), specs, t_max, observer);
+  return RunSequenceWith(propagator, options, system, t0, std::move(x0), specs, t_max, observer,
+                         listener);
 }
 
 SequenceResult RunSequence(const CvodesOptions& options, HybridSystem& system, double t0,
                            Eigen::VectorXd x0, const std::vector<EventSpec>& specs, double t_max,
                            const StepObserver& observer) {
   const CvodesIntegrator cvodes;
-  return RunSequenceWith(cvodes, options, system, t0, std::move(x0), specs, t_max, observer);
+  return RunSequenceWith(cvodes, options, system, t0, std::move(x0), specs, t_max, observer,
+                         nullptr);
 }
 
 }  // namespace titan::sim

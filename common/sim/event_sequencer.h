@@ -112,6 +112,26 @@ struct SequenceResult {
   const EventRecord* Find(std::string_view name) const;
 };
 
+//! Where a scheduled time of a propagation comes from, for a listener that follows how the
+//! times move with the trajectory.
+struct ScheduledOrigin {
+  enum Kind { kFixed, kAfterEvent, kBreakTime } kind = kFixed;
+  std::string_view event;  //!< kAfterEvent: the event whose time (plus a delay) it is
+};
+
+//! Follows a sequence run: every propagation's stop conditions, every accepted step, every
+//! fired event (sim/tangent_tracker.h is one).
+class SequenceListener : public StepListener {
+ public:
+  //! Before each propagation. origins[i] belongs to stop.scheduled_times[i];
+  //! conditions[i] is the system condition of stop.events[i].
+  virtual void BeginPropagation(const StopConditions& stop,
+                                const std::vector<ScheduledOrigin>& origins,
+                                const std::vector<std::string_view>& conditions) = 0;
+  //! After event `name` fired at t and the system applied its jump (x is the state after it).
+  virtual void OnEventFired(std::string_view name, double t, const Eigen::VectorXd& x) = 0;
+};
+
 //! Checks the specs against each other and the system: unique non-empty names, known
 //! references (after, armed_by), conditions the system has, finite times and non-negative
 //! delays, no cycle of kAfterEvent references. Throws std::invalid_argument naming the event
@@ -122,7 +142,8 @@ void ValidateEventSpecs(const std::vector<EventSpec>& specs, const HybridSystem&
 //! ValidateEventSpecs and Propagator::Propagate.
 SequenceResult RunSequence(const PropagatorOptions& options, HybridSystem& system, double t0,
                            Eigen::VectorXd x0, const std::vector<EventSpec>& specs, double t_max,
-                           const StepObserver& observer = nullptr);
+                           const StepObserver& observer = nullptr,
+                           SequenceListener* listener = nullptr);
 
 //! The same with the CVODES reference integrator between the stops.
 SequenceResult RunSequence(const CvodesOptions& options, HybridSystem& system, double t0,

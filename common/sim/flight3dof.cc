@@ -12,6 +12,9 @@
 #include "common/math/quaternion.h"
 #include "common/sim/ascent_modes.h"
 #include "common/sim/flight_runner.h"
+#include "common/sim/tangent_flight.h"
+#include "common/sim/tangent_models.h"
+#include "common/sim/tangent_tracker.h"
 #include "common/util/messages.h"
 
 namespace titan::sim {
@@ -36,7 +39,16 @@ struct Evaluation {
   double weight = 0.0;        // [N] local gravity times mass
 };
 
-class Flight3Dof final : public HybridSystem {
+// The equations of motion at one (t, x) in jets (the part the tangent pass reads).
+struct TangentEvaluation {
+  TangentVector xdot;
+  TangentAirData air;
+  TangentScalar thrust;        // [N]
+  TangentScalar sensed_axial;  // [m/s^2]
+  TangentScalar weight;        // [N]
+};
+
+class Flight3Dof final : public HybridSystem, public TangentSystem {
  public:
   Flight3Dof(const mission::Mission& mission, const env::WindProfile* wind,
              const FlightOptions& options)
@@ -48,6 +60,7 @@ class Flight3Dof final : public HybridSystem {
         wind_(wind),
         quaternion_gain_(EffectiveQuaternionGain(options)),
         ideal_load_relief_(options.ideal_load_relief),
+        mission_epoch_angle_(mission.epoch_earth_rotation_angle()),
         load_relief_start_(mission.event(EventId::kLoadReliefStart).time),
         load_relief_end_(mission.event(EventId::kLoadReliefEnd).time) {}
 
@@ -134,6 +147,66 @@ class Flight3Dof final : public HybridSystem {
     Eigen::VectorXd x(kStateSize);
     modes_.SetInitialState(t0, x);
     return x;
+  }
+
+  // --- The variational pass (sim/tangent.h).
+
+  //! The jets of the schedule's rates and accelerations: constants, plus the seeds.
+  void SetTangentSeeds(const std::vector<OpenLoopSeed>& seeds) {
+    const auto& segments = modes_.schedule().segments();
+    segment_rate_.assign(segments.size(), TangentVector3());
+    segment_accel_.assign(segments.size(), TangentVector3());
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      for (int a = 0; a < 3; ++a) {
+        segment_rate_[k][a] = TangentScalar(segments[k].rate_B[a]);
+        segment_accel_[k][a] = TangentScalar(segments[k].accel_B[a]);
+      }
+    }
+    for (const auto& seed : seeds) {
+      auto& jets = seed.acceleration ? segment_accel_ : segment_rate_;
+      jets[seed.segment][seed.axis].v[seed.direction] = 1.0;
+    }
+  }
+
+  void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
+                          TangentVector& xdot) const override {
+    xdot = TangentEvaluate(t, x).xdot;
+  }
+
+  TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
+                                 const TangentVector& x) const override {
+    if (name == "stage2_propellant") return x[kMassIndex] - modes_.Stage2DepletionMass();
+    if (name == "stage1_propellant") {
+      const auto& stage = vehicle_.stage(0);
+      return stage.depletable_propellant() - stage.total_flow() * (t - stage1_ignition_);
+    }
+    if (modes_.IsStateCondition(name)) {
+      throw std::logic_error("the variational pass does not cover the condition '" +
+                             std::string(name) + "' yet");
+    }
+    const TangentEvaluation e = TangentEvaluate(t, x);
+    if (name == "liftoff") return e.thrust - e.weight;
+    if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
+    if (name == "heating") {
+      const TangentScalar& V = e.air.airspeed;
+      return 0.5 * e.air.density * V * V * V - heating_threshold_;
+    }
+    if (name == "ground") return e.air.height + 10.0;
+    const TangentVector3 p(x[0], x[1], x[2]);
+    const TangentVector3 v(x[3], x[4], x[5]);
+    const TangentVector3 a(e.xdot[3], e.xdot[4], e.xdot[5]);
+    return TangentMaxQCondition(p, v, a, e.air);
+  }
+
+  void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) const override {
+    (void)x;
+    if (name == "stage1_ignition") stage1_ignition_ = t;
+  }
+
+  //! The sample quantities the constraints read, in jets.
+  TangentSample TangentSampleAt(const TangentScalar& t, const TangentVector& x) const {
+    const TangentEvaluation e = TangentEvaluate(t, x);
+    return {t, e.air.dynamic_pressure, e.air.alpha, e.air.beta};
   }
 
   void set_thresholds(double staging, double heating) {
@@ -232,13 +305,101 @@ class Flight3Dof final : public HybridSystem {
     return e;
   }
 
+  TangentEvaluation TangentEvaluate(const TangentScalar& t, const TangentVector& x) const {
+    if (modes_.steering() != Steering::kOpenLoop) {
+      throw std::logic_error(
+          "the variational pass covers stage 0 (open-loop steering) only so far; it was asked "
+          "to go on into closed-loop steering at t = " +
+          util::Str(t.a) + " s");
+    }
+    if (ideal_load_relief_) {
+      throw std::logic_error("the variational pass does not cover ideal load relief yet");
+    }
+    TangentEvaluation e;
+    e.xdot.resize(kStateSize);
+    for (int i = 0; i < kStateSize; ++i) e.xdot[i] = TangentScalar(0.0);
+    const TangentVector3 p(x[0], x[1], x[2]);
+    const TangentVector3 v(x[3], x[4], x[5]);
+    const TangentScalar& m = x[kMassIndex];
+    const TangentVector4 q_cmd(x[7], x[8], x[9], x[10]);
+    const TangentVector4 q_unit = q_cmd / sqrt(q_cmd.squaredNorm());
+    const TangentMatrix3 R_IB = TangentRotationMatrix(q_unit);
+    const TangentScalar theta = mission_epoch_angle_ + environment::wgs84::kRotationRate * t;
+    e.air = ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+    const TangentScalar& p_amb = e.air.pressure;
+    TangentScalar flow(0.0);
+    e.thrust = TangentScalar(0.0);
+    if (modes_.srm_burning()) {
+      const TangentScalar since = t - modes_.srm_ignition();
+      for (int k = 0; k < vehicle_.srm().count(); ++k) {
+        const auto f = LiftThrust(vehicle_.srm().MotorThrust(k, since.a, p_amb.a), since, p_amb);
+        e.thrust += f.thrust;
+        flow += f.flow;
+      }
+    }
+    for (int s = 0; s < 2; ++s) {
+      if (!modes_.stage_burning(s)) continue;
+      for (const auto& engine : vehicle_.stage(s).engines) {
+        const auto f = LiftThrust(engine.Thrust(p_amb.a), TangentScalar(0.0), p_amb);
+        e.thrust += f.thrust;
+        flow += f.flow;
+      }
+    }
+    const auto& aero = vehicle_.model(modes_.configuration()).aerodynamics;
+    const auto c = TangentForceCoefficientsAt(aero, e.air.mach, e.air.alpha, e.air.beta);
+    const TangentScalar qS = e.air.dynamic_pressure * aero.reference().area;
+    const TangentVector3 force_B(e.thrust - qS * c.axial, qS * c.side, -qS * c.normal);
+    e.sensed_axial = force_B.x() / m;
+    const TangentVector3 g = TangentGravity(p);
+    e.weight = m * sqrt(g.squaredNorm());
+    const Eigen::Vector3d w_E = env::EarthAngularVelocity();
+    const TangentVector3 w_E_jet(TangentScalar(w_E.x()), TangentScalar(w_E.y()),
+                                 TangentScalar(w_E.z()));
+    e.xdot[kMassIndex] = -flow;
+    TangentVector3 v_dot;
+    TangentVector4 q_dot;
+    if (modes_.on_pad()) {
+      v_dot = w_E_jet.cross(v);
+      q_dot = TangentQuaternionRate(q_cmd, R_IB.transpose() * w_E_jet, quaternion_gain_);
+    } else {
+      v_dot = R_IB * force_B / m + g;
+      q_dot = TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_);
+    }
+    for (int i = 0; i < 3; ++i) {
+      e.xdot[i] = v[i];
+      e.xdot[3 + i] = v_dot[i];
+    }
+    for (int i = 0; i < 4; ++i) e.xdot[kCommandQuaternionIndex + i] = q_dot[i];
+    return e;
+  }
+
+  // AscentModes::OpenLoopRate in jets: the segments active at the phase time, with the seeds.
+  TangentVector3 OpenLoopRate(const TangentScalar& t) const {
+    TangentVector3 w(TangentScalar(0.0), TangentScalar(0.0), TangentScalar(0.0));
+    const auto& segments = modes_.schedule().segments();
+    if (segment_rate_.size() != segments.size()) {
+      throw std::logic_error("Flight3Dof: the tangent seeds were not set");
+    }
+    const double phase = modes_.phase_time();
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      if (!(phase >= segments[k].t_start && phase < segments[k].t_end)) continue;
+      const TangentScalar since = t - segments[k].t_start;
+      for (int a = 0; a < 3; ++a) w[a] += segment_rate_[k][a] + segment_accel_[k][a] * since;
+    }
+    return w;
+  }
+
   AscentModes modes_;
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   double quaternion_gain_;
   bool ideal_load_relief_;
-  double load_relief_start_;  // [s]
-  double load_relief_end_;    // [s]
+  double mission_epoch_angle_;
+  std::vector<TangentVector3> segment_rate_;   // [rad/s] jets of w_k
+  std::vector<TangentVector3> segment_accel_;  // [rad/s^2] jets of wdot_k
+  mutable TangentScalar stage1_ignition_;      // [s] time jet of stage I ignition
+  double load_relief_start_;                   // [s]
+  double load_relief_end_;                     // [s]
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
   double staging_threshold_ = 0.0;
   double heating_threshold_ = 0.0;
@@ -301,6 +462,95 @@ FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindPro
   };
   RunFlight(mission, options, flight, specs, observe, &result);
   return result;
+}
+
+}  // namespace titan::sim
+
+namespace titan::sim {
+
+void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const {
+  std::vector<bool> used(kTangentWidth, false);
+  for (std::size_t i = 0; i < open_loop.size(); ++i) {
+    const OpenLoopSeed& s = open_loop[i];
+    const std::string who = "TangentSeeds.open_loop[" + std::to_string(i) + "]: ";
+    if (s.direction < 0 || s.direction >= kTangentWidth) {
+      throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
+                                  " is outside [0, " + std::to_string(kTangentWidth) + ")");
+    }
+    if (used[static_cast<std::size_t>(s.direction)]) {
+      throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
+                                  " is seeded twice");
+    }
+    used[static_cast<std::size_t>(s.direction)] = true;
+    if (s.axis < 0 || s.axis > 2) {
+      throw std::invalid_argument(who + "axis " + std::to_string(s.axis) + " is not 0, 1 or 2");
+    }
+    if (s.segment >= schedule_segments) {
+      throw std::invalid_argument(who + "segment " + std::to_string(s.segment) +
+                                  " is outside the schedule's " +
+                                  std::to_string(schedule_segments) + " segments");
+    }
+  }
+  if (initial_state.size() != 0 &&
+      (initial_state.rows() != state_size || initial_state.cols() != kTangentWidth)) {
+    throw std::invalid_argument(
+        "TangentSeeds.initial_state is " + std::to_string(initial_state.rows()) + " x " +
+        std::to_string(initial_state.cols()) + "; it must be " + std::to_string(state_size) +
+        " x " + std::to_string(kTangentWidth) + " (or empty)");
+  }
+}
+
+TangentFlightResult Fly3DofTangent(const mission::Mission& mission,
+                                   const environment::WindProfile* wind,
+                                   const FlightOptions& options, const TangentSeeds& seeds) {
+  std::string why;
+  if (!options.integrator.Validate(&why)) throw std::invalid_argument(why);
+  if (options.use_cvodes) {
+    throw std::invalid_argument(
+        "FlightOptions.use_cvodes: the variational pass follows the fixed-step integrators only");
+  }
+  if (options.ideal_load_relief) {
+    throw std::invalid_argument(
+        "FlightOptions.ideal_load_relief: the variational pass does not cover it yet");
+  }
+  Flight3Dof flight(mission, wind, options);
+  seeds.Validate(flight.modes().schedule().segments().size(), kStateSize);
+  flight.SetTangentSeeds(seeds.open_loop);
+  double staging = 0.0;
+  double heating = 0.0;
+  const auto specs = MissionEventSpecs(mission, &staging, &heating);
+  flight.set_thresholds(staging, heating);
+
+  const double t0 = mission.event(EventId::kGoInertial).time;
+  const Eigen::VectorXd x0 = flight.InitialState(t0);
+  TangentVector x0_jet(kStateSize);
+  for (int i = 0; i < kStateSize; ++i) {
+    x0_jet[i] = TangentScalar(x0[i]);
+    if (seeds.initial_state.size() != 0) x0_jet[i].v = seeds.initial_state.row(i).transpose();
+  }
+  TangentTracker tracker(options.integrator.tableau, flight, TangentScalar(t0), x0_jet);
+  tracker.StopAfter(seeds.stop_after);
+
+  TangentFlightResult out;
+  FlightResult& result = out.flight;
+  const double load_relief_start = mission.event(EventId::kLoadReliefStart).time;
+  const double load_relief_end = mission.event(EventId::kLoadReliefEnd).time;
+  auto observe = [&](double t, const Eigen::VectorXd& x) {
+    const FlightSample s = flight.Sample(t, x);
+    if (flight.modes().in_stage0()) {
+      result.max_dynamic_pressure = std::max(result.max_dynamic_pressure, s.dynamic_pressure);
+    }
+    if (t >= load_relief_start && t <= load_relief_end) {
+      result.max_q_alpha = std::max(result.max_q_alpha, std::abs(s.dynamic_pressure * s.alpha));
+      result.max_q_beta = std::max(result.max_q_beta, std::abs(s.dynamic_pressure * s.beta));
+    }
+    result.history.push_back(s);
+    if (tracker.active()) out.samples.push_back(flight.TangentSampleAt(tracker.t(), tracker.x()));
+  };
+  RunFlight(mission, options, flight, specs, observe, &result, &tracker);
+  out.t_end = tracker.t();
+  out.x_end = tracker.x();
+  return out;
 }
 
 }  // namespace titan::sim

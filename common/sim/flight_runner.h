@@ -19,16 +19,22 @@ namespace titan::sim {
 //! Flies `flight` (a HybridSystem with InitialState(t0), Sample(t, x), modes() and
 //! max_q_at_event()) from go-inertial through `specs`, calling observe(t, x) at step ends, and
 //! completes *result (whose loads and history the observer fills).
+//! A listener (the fixed-step integrators only) follows every step (sim/tangent_tracker.h).
 template <typename Flight, typename Observe>
 void RunFlight(const mission::Mission& mission, const FlightOptions& options, Flight& flight,
-               const std::vector<EventSpec>& specs, Observe&& observe, FlightResult* result) {
+               const std::vector<EventSpec>& specs, Observe&& observe, FlightResult* result,
+               SequenceListener* listener = nullptr) {
   const double t0 = mission.event(mission::EventId::kGoInertial).time;
+  if (listener != nullptr && options.use_cvodes) {
+    throw std::invalid_argument(
+        "FlightOptions.use_cvodes: the variational pass follows the fixed-step integrators only");
+  }
   SequenceResult run;
   try {
     run = options.use_cvodes ? RunSequence(options.cvodes, flight, t0, flight.InitialState(t0),
                                            specs, options.t_max, observe)
                              : RunSequence(options.integrator, flight, t0, flight.InitialState(t0),
-                                           specs, options.t_max, observe);
+                                           specs, options.t_max, observe, listener);
   } catch (const std::runtime_error& e) {
     result->completed = false;
     result->message = e.what();

@@ -244,7 +244,8 @@ PropagationResult Propagator::Propagate(const PropagatorOptions& options, const 
 
 void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& system, double t0,
                            const Eigen::VectorXd& x0, const StopConditions& stop,
-                           const StepObserver& observer, PropagationResult& result) {
+                           const StepObserver& observer, PropagationResult& result,
+                           StepListener* listener) {
   if (!SameOptions(options, validated_options_)) {
     std::string why;
     if (!options.Validate(&why)) {
@@ -325,6 +326,16 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
       x_start_.swap(x_);
       x_.swap(x_end_);
       g_start_.swap(g_end_);
+      if (listener != nullptr) {
+        StepRecord step;
+        step.t = t_start;
+        step.h = h;
+        step.x_start = &x_start_;
+        step.x_end = &x_;
+        step.end = landing ? StepEnd::kTarget : StepEnd::kFree;
+        step.scheduled_index = landing ? target.scheduled_index : -1;
+        listener->OnStep(stop, step);
+      }
       if (observer) observer(t_, x_);
       continue;
     }
@@ -362,6 +373,16 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
     t_ = tb;
     x_start_.swap(x_);
     x_.swap(x_b_);
+    if (listener != nullptr) {
+      StepRecord step;
+      step.t = t_start;
+      step.h = hb;
+      step.x_start = &x_start_;
+      step.x_end = &x_;
+      step.end = StepEnd::kEvent;
+      step.event_index = primary;
+      listener->OnStep(stop, step);
+    }
     if (observer) observer(t_, x_);
     finish(StopReason::kEvent);
     return;

@@ -74,6 +74,29 @@ std::string_view ToString(StopReason reason);
 //! Called after every accepted step with its end time [s] and state (not for the initial state).
 using StepObserver = std::function<void(double t, const Eigen::VectorXd& x)>;
 
+//! How an accepted step ended: at its nominal length, on a target (a scheduled time or the stop
+//! time), or on a located event.
+enum class StepEnd { kFree, kTarget, kEvent };
+
+//! One accepted step, as a StepListener sees it.
+struct StepRecord {
+  double t = 0.0;                            //!< start [s]
+  double h = 0.0;                            //!< length [s]
+  const Eigen::VectorXd* x_start = nullptr;  //!< state at t
+  const Eigen::VectorXd* x_end = nullptr;    //!< state at t + h (for kTarget exactly the target)
+  StepEnd end = StepEnd::kFree;
+  int scheduled_index = -1;  //!< kTarget: index into scheduled_times, -1 for the stop time
+  int event_index = -1;      //!< kEvent: index into events of the located (primary) event
+};
+
+//! Sees every accepted step (before the StepObserver): what a variational pass needs to follow
+//! the discrete map step by step (sim/tangent_tracker.h).
+class StepListener {
+ public:
+  virtual ~StepListener() = default;
+  virtual void OnStep(const StopConditions& stop, const StepRecord& step) = 0;
+};
+
 //! Outcome of a propagation.
 struct PropagationResult {
   StopReason reason = StopReason::kStopTime;  //!< why it stopped
@@ -133,10 +156,12 @@ class Propagator {
                               const Eigen::VectorXd& x0, const StopConditions& stop,
                               const StepObserver& observer = nullptr);
   //! The same, into result: every field is set, and its vectors keep their storage, so a
-  //! sequence of propagations allocates nothing once the buffers are sized.
+  //! sequence of propagations allocates nothing once the buffers are sized. A listener (if not
+  //! null) sees every accepted step before the observer.
   void Propagate(const PropagatorOptions& options, const OdeSystem& system, double t0,
                  const Eigen::VectorXd& x0, const StopConditions& stop,
-                 const StepObserver& observer, PropagationResult& result);
+                 const StepObserver& observer, PropagationResult& result,
+                 StepListener* listener = nullptr);
 
  private:
   // Locates event i in (0, hb] of the step from (t_, x_) (first stage in workspace_), with the

@@ -3,6 +3,7 @@
 // edit its JSON and CSV files (shared by the mission and vehicle-loader tests).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,8 +26,8 @@ class TempMissionDir {
  public:
   TempMissionDir() {
     const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("titan_mission_" + std::string(info->test_suite_name()) + "_" + info->name());
+    dir_ = fs::temp_directory_path() / ("titan_mission_" + std::to_string(::getpid()) + "_" +
+                                        std::string(info->test_suite_name()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     for (const auto& entry : fs::directory_iterator(BundledDir())) {

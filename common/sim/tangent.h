@@ -1,0 +1,56 @@
+#pragma once
+// The tangent (forward-sensitivity) side of a flight: the scalar and vector types of the
+// variational pass and the interface a hybrid system implements to take part in it.
+//
+// A tangent run flies the trajectory in double as usual and, step by step, carries jets
+// (math/jet.h) beside it: each state entry and the time hold their derivatives along
+// kTangentWidth seed directions (controls, or the entries of an initial state). The jets are
+// advanced with the same Runge-Kutta stages as the values, so they are the exact derivative of
+// the discrete map; with seeds on the initial state they are the columns of the state
+// transition matrix Phi, with seeds on controls the control transition vectors theta chained
+// through Phi (the paper's eqs. 7-10). See sim/tangent_tracker.h for the chain across steps and
+// events.
+
+#include <Eigen/Core>
+#include <string_view>
+
+#include "common/math/jet.h"
+
+namespace titan::sim {
+
+//! Seed directions one tangent pass carries (several passes cover more).
+inline constexpr int kTangentWidth = 8;
+using TangentScalar = math::Jet<kTangentWidth>;
+using TangentVector = Eigen::Matrix<TangentScalar, Eigen::Dynamic, 1>;
+using TangentVector3 = Eigen::Matrix<TangentScalar, 3, 1>;
+using TangentVector4 = Eigen::Matrix<TangentScalar, 4, 1>;
+using TangentMatrix3 = Eigen::Matrix<TangentScalar, 3, 3>;
+
+//! The jet form of a hybrid system's right-hand side, conditions and event jumps, in the mode
+//! the system is in (the double run changes the modes; the tangent pass reads them).
+class TangentSystem {
+ public:
+  virtual ~TangentSystem() = default;
+  //! f(t, x) in jets; xdot arrives sized. Throws std::logic_error in a mode it does not cover.
+  virtual void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
+                                  TangentVector& xdot) const = 0;
+  //! The condition `condition` (a HybridSystem condition name) in jets.
+  virtual TangentScalar TangentCondition(std::string_view condition, const TangentScalar& t,
+                                         const TangentVector& x) const = 0;
+  //! The event whose time the break time b moves with (a guidance cycle counted from the event
+  //! that started guidance); empty for a break time fixed in absolute time (the default).
+  virtual std::string_view BreakTimeOrigin(double b) const {
+    (void)b;
+    return {};
+  }
+  //! The jet form of the state jump of event `event` (called after the double OnEvent, so the
+  //! system is in the mode after the event; x holds the jets from before the jump). The
+  //! default is no jump other than constants (mass jettisons), which leave derivatives alone.
+  virtual void TangentJump(std::string_view event, const TangentScalar& t, TangentVector& x) const {
+    (void)event;
+    (void)t;
+    (void)x;
+  }
+};
+
+}  // namespace titan::sim

@@ -1,0 +1,76 @@
+#pragma once
+// The models of the equations of motion in jets (sim/tangent.h), for the variational pass:
+// each gives the same value as its double counterpart and the exact derivative of that value.
+// Where the double model already gives analytic partials (curve fits, tables, gravity) the jet
+// is lifted from them (math::Lift); short formulas are written out in jets.
+// The altitude slopes of density and wind that the max-q condition reads take their own
+// altitude derivatives from AtmosphereFit::DensityCurvature and WindProfile::Curvature.
+
+#include <Eigen/Core>
+
+#include "common/environment/atmosphere_fit.h"
+#include "common/environment/wind_profile.h"
+#include "common/sim/tangent.h"
+#include "common/vehicle/aerodynamics.h"
+#include "common/vehicle/liquid_engine.h"
+
+namespace titan::sim {
+
+//! R(q) of math::RotationMatrix (the homogeneous quadratic form) in jets.
+TangentMatrix3 TangentRotationMatrix(const TangentVector4& q);
+//! math::QuaternionRate in jets.
+TangentVector4 TangentQuaternionRate(const TangentVector4& q, const TangentVector3& w,
+                                     double stabilisation_gain);
+//! environment::GravityAcceleration in jets (lifted with GravityJacobian).
+TangentVector3 TangentGravity(const TangentVector3& r);
+//! R_IE(theta) in jets.
+TangentMatrix3 TangentRotationInertialFromEarthFixed(const TangentScalar& theta);
+
+//! The air data the equations of motion read (dynamics::AirData), in jets.
+struct TangentAirData {
+  TangentScalar height;            //!< geodetic [m]
+  TangentScalar pressure;          //!< [Pa]
+  TangentScalar density;           //!< [kg/m^3]
+  TangentScalar speed_of_sound;    //!< [m/s]
+  TangentScalar ddensity_dh;       //!< [kg/m^4]
+  TangentVector3 dwind_dh_L;       //!< [1/s]
+  TangentMatrix3 R_IL;             //!< local NED at the vehicle to I
+  TangentVector3 v_air_I;          //!< [m/s]
+  TangentVector3 v_air_B;          //!< [m/s]
+  TangentScalar airspeed;          //!< [m/s]
+  TangentScalar mach;              //!< [-]
+  TangentScalar dynamic_pressure;  //!< [Pa]
+  TangentScalar alpha;             //!< [rad]
+  TangentScalar beta;              //!< [rad]
+};
+
+//! dynamics::ComputeAirData in jets (the geodetic height and the local frame lifted with their
+//! exact gradients: the ellipsoid normal, and north / (M + h), east / ((N + h) cos(lat))).
+TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVector3& v_I,
+                                     const TangentMatrix3& R_IB, const TangentScalar& earth_angle,
+                                     const environment::AtmosphereFit& atmosphere,
+                                     const environment::WindProfile* wind);
+
+//! Thrust and flow of an engine in jets, from its EngineThrust partials: t_since the time since
+//! ignition (solid motors), pressure the ambient pressure.
+struct TangentThrust {
+  TangentScalar thrust;  //!< [N]
+  TangentScalar flow;    //!< [kg/s]
+};
+TangentThrust LiftThrust(const vehicle::EngineThrust& f, const TangentScalar& t_since,
+                         const TangentScalar& pressure);
+
+//! The force coefficients (axial, side, normal) of AerodynamicsModel::EvaluateForces in jets.
+struct TangentForceCoefficients {
+  TangentScalar axial, side, normal;
+};
+TangentForceCoefficients TangentForceCoefficientsAt(const vehicle::AerodynamicsModel& model,
+                                                    const TangentScalar& mach,
+                                                    const TangentScalar& alpha,
+                                                    const TangentScalar& beta);
+
+//! sim::MaxQCondition in jets.
+TangentScalar TangentMaxQCondition(const TangentVector3& p_I, const TangentVector3& v_I,
+                                   const TangentVector3& a_I, const TangentAirData& air);
+
+}  // namespace titan::sim

@@ -1,0 +1,74 @@
+#pragma once
+// Follows a flight's discrete map with jets: the variational (tangent) pass of a sequence run.
+//
+// Attached to RunSequence as its SequenceListener, it advances jets of the time and the state
+// through every accepted step with the same Runge-Kutta stages as the double run, so that the
+// jets are the exact derivative of the discrete map with respect to their seeds:
+//   - a step of nominal length h from (t, x): x' = Phi_h(t, x), t' = t + h (h a constant);
+//   - a step that lands on a target time T: h = T - t, where T is fixed, or moves with the
+//     event it is counted from (an event delay, a guidance cycle): its jet is that event's;
+//   - a step that ends on a located condition event g(t + h, Phi_h(t, x)) = 0: h is an implicit
+//     function of (t, x), dh = -(dg at fixed h) / (dg/dh), with dg/dh through the step itself
+//     (the paper's dt/dx at an event whose time depends on the state); the time and the state
+//     at the event take that dh.
+// After each step the jets' values are set to the double run's (the derivatives stay), so the
+// linearisation follows the trajectory exactly. When an event fires its time jet is recorded and
+// the system's TangentJump applies the jump's derivative. Mode changes need nothing more: the
+// steps after the event are differentiated in the new mode, and the event's time jet carries
+// the rest.
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/sim/event_sequencer.h"
+#include "common/sim/runge_kutta.h"
+#include "common/sim/tangent.h"
+
+namespace titan::sim {
+
+class TangentTracker final : public SequenceListener {
+ public:
+  //! Starts at time jet t0 and state jets x0 (their values those the double run starts from).
+  TangentTracker(ButcherTableau tableau, const TangentSystem& system, TangentScalar t0,
+                 TangentVector x0);
+
+  //! Stops following the run once event `name` has fired (the rest of the flight is not
+  //! differentiated; the jets stay those just after the event).
+  void StopAfter(std::string name) { stop_after_ = std::move(name); }
+  bool active() const { return active_; }
+
+  const TangentScalar& t() const { return t_; }  //!< time jet at the last step end or event
+  const TangentVector& x() const { return x_; }  //!< state jets there
+  //! The time jet of a fired event, or null.
+  const TangentScalar* EventTime(std::string_view name) const;
+  long long steps() const { return steps_; }  //!< steps differentiated
+
+  void BeginPropagation(const StopConditions& stop, const std::vector<ScheduledOrigin>& origins,
+                        const std::vector<std::string_view>& conditions) override;
+  void OnStep(const StopConditions& stop, const StepRecord& step) override;
+  void OnEventFired(std::string_view name, double t, const Eigen::VectorXd& x) override;
+
+  //! One Runge-Kutta step in jets from (t, x) with a step-length jet h.
+  TangentVector Step(const TangentScalar& t, const TangentScalar& h, const TangentVector& x) const;
+
+ private:
+  TangentScalar TargetTime(const StopConditions& stop, int scheduled_index) const;
+  TangentScalar MovedWith(std::string_view event, double value) const;
+  void AlignValues(const Eigen::VectorXd& x);
+
+  ButcherTableau tableau_;
+  const TangentSystem& system_;
+  TangentScalar t_;
+  TangentVector x_;
+  std::vector<ScheduledOrigin> origins_;
+  std::vector<std::string_view> conditions_;
+  std::map<std::string, TangentScalar, std::less<>> event_times_;
+  std::string stop_after_;
+  bool active_ = true;
+  long long steps_ = 0;
+  mutable std::vector<TangentVector> k_;  // stage derivatives (scratch)
+};
+
+}  // namespace titan::sim

@@ -1,0 +1,147 @@
+#include "common/sim/tangent_tracker.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "common/sim/event_sequencer.h"
+
+namespace titan::sim {
+namespace {
+
+// A thrown ball (height y, speed v) pushed by a(t) = sin(t); at its apex (v falls through 0) a
+// drag mode starts and the height jumps to 0.9 y; 0.3 s after the apex a burn adds 5 m/s^2;
+// guidance-like break times every 0.25 s counted from the apex. Everything a flight's
+// variational pass meets: a state-dependent event time, a state jump, an event timed from it,
+// break times that move with it, and explicit time dependence.
+class Ball final : public HybridSystem, public TangentSystem {
+ public:
+  int size() const override { return 2; }
+  template <typename S>
+  void Rhs(const S& t, const S& y, const S& v, S& ydot, S& vdot) const {
+    using std::sin;
+    ydot = v;
+    vdot = -9.81 + sin(t);
+    if (drag_) vdot = vdot - 0.2 * v;
+    if (burn_) vdot = vdot + 5.0;
+    (void)y;
+  }
+  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+    Rhs(t, x[0], x[1], xdot[0], xdot[1]);
+  }
+  bool HasCondition(std::string_view name) const override { return name == "falling"; }
+  double Condition(std::string_view, double, const Eigen::VectorXd& x) const override {
+    return x[1];
+  }
+  void OnEvent(std::string_view name, double t, Eigen::VectorXd& x) override {
+    if (name == "apex") {
+      drag_ = true;
+      apex_ = t;
+      x[0] *= 0.9;
+    }
+    if (name == "burn") burn_ = true;
+  }
+  std::vector<double> BreakTimes(double t, double t_max) const override {
+    std::vector<double> b;
+    if (!drag_) return b;
+    const double next = apex_ + 0.25 * (std::floor((t - apex_) / 0.25 + 1e-9) + 1.0);
+    if (next <= t_max) b.push_back(next);
+    return b;
+  }
+
+  void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
+                          TangentVector& xdot) const override {
+    Rhs(t, x[0], x[1], xdot[0], xdot[1]);
+  }
+  TangentScalar TangentCondition(std::string_view, const TangentScalar&,
+                                 const TangentVector& x) const override {
+    return x[1];
+  }
+  void TangentJump(std::string_view event, const TangentScalar&, TangentVector& x) const override {
+    if (event == "apex") x[0] *= 0.9;
+  }
+  std::string_view BreakTimeOrigin(double) const override { return "apex"; }
+
+ private:
+  bool drag_ = false;
+  bool burn_ = false;
+  double apex_ = 0.0;
+};
+
+std::vector<EventSpec> Specs() {
+  return {EventSpec::When("apex", "falling", EventDirection::kFalling),
+          EventSpec::After("burn", "apex", 0.3)};
+}
+
+constexpr double kTMax = 4.1;  // [s]
+
+SequenceResult RunBall(const Eigen::Vector2d& x0, TangentTracker* tracker = nullptr,
+                       Ball* ball = nullptr) {
+  Ball own;
+  Ball& b = ball != nullptr ? *ball : own;
+  PropagatorOptions options;
+  options.nominal_step = 0.2;
+  return RunSequence(options, b, 0.0, x0, Specs(), kTMax, nullptr, tracker);
+}
+
+TEST(TangentTracker, StateTransitionMatrixIsTheDerivativeOfTheDiscreteMapAcrossEvents) {
+  const Eigen::Vector2d x0(1.0, 12.0);
+  Ball ball;
+  TangentVector x0_jet(2);
+  x0_jet[0] = TangentScalar::Seed(x0[0], 0);
+  x0_jet[1] = TangentScalar::Seed(x0[1], 1);
+  PropagatorOptions options;
+  TangentTracker tracker(options.tableau, ball, TangentScalar(0.0), x0_jet);
+  const SequenceResult r = RunBall(x0, &tracker, &ball);
+  ASSERT_NE(r.Find("apex"), nullptr);
+  ASSERT_NE(r.Find("burn"), nullptr);
+  EXPECT_GT(tracker.steps(), 15);
+  // The jets' values are the run's.
+  EXPECT_EQ(tracker.x()[0].a, r.x[0]);
+  EXPECT_EQ(tracker.t().a, r.t);
+
+  // Central differences of the whole run (step 1e-6: the map is smooth; the apex is located
+  // to 1e-9 s on the discrete map, well inside the resulting noise).
+  for (int j = 0; j < 2; ++j) {
+    const double d = 1e-6;
+    Eigen::Vector2d up = x0, down = x0;
+    up[j] += d;
+    down[j] -= d;
+    const SequenceResult ru = RunBall(up), rd = RunBall(down);
+    const Eigen::VectorXd phi = (ru.x - rd.x) / (2 * d);
+    const double apex = (ru.Find("apex")->t - rd.Find("apex")->t) / (2 * d);
+    std::printf(
+        "[ measure ] Phi column %d: tangent (%.9f, %.9f), central (%.9f, %.9f); "
+        "d(t_apex): %.9f vs %.9f\n",
+        j, tracker.x()[0].v[j], tracker.x()[1].v[j], phi[0], phi[1],
+        tracker.EventTime("apex")->v[j], apex);
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(tracker.x()[i].v[j], phi[i], 1e-7 * (1 + std::abs(phi[i])));
+    EXPECT_NEAR(tracker.EventTime("apex")->v[j], apex, 1e-7);
+    EXPECT_EQ(tracker.EventTime("burn")->v[j], tracker.EventTime("apex")->v[j]);
+  }
+  // The apex time depends on v0 (about 1/g per m/s), not on y0.
+  EXPECT_NEAR(tracker.EventTime("apex")->v[1], 1.0 / 9.81, 0.02);
+  EXPECT_EQ(tracker.EventTime("apex")->v[0], 0.0);
+}
+
+TEST(TangentTracker, StopsFollowingAfterTheNamedEvent) {
+  const Eigen::Vector2d x0(1.0, 12.0);
+  Ball ball;
+  TangentVector x0_jet(2);
+  x0_jet[0] = TangentScalar::Seed(x0[0], 0);
+  x0_jet[1] = TangentScalar::Seed(x0[1], 1);
+  TangentTracker tracker(PropagatorOptions{}.tableau, ball, TangentScalar(0.0), x0_jet);
+  tracker.StopAfter("apex");
+  const SequenceResult r = RunBall(x0, &tracker, &ball);
+  EXPECT_FALSE(tracker.active());
+  EXPECT_EQ(tracker.t().a, r.Find("apex")->t);
+  EXPECT_EQ(tracker.EventTime("burn"), nullptr);
+}
+
+}  // namespace
+}  // namespace titan::sim
