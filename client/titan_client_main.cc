@@ -7,6 +7,7 @@
 #include <string>
 
 #include "client/client_commands.h"
+#include "client/plot_command.h"
 #include "common/util/command_line.h"
 
 namespace {
@@ -32,6 +33,9 @@ constexpr const char* kUsage =
     "               service's overhead (round trip minus the server's computation) and the\n"
     "               time to the first progress message (--optimize: optimisation requests,\n"
     "               with the time to the first iteration's progress)\n"
+    "  plot KIND    draw a figure (PNG and SVG, gnuplot) from files this client wrote: time\n"
+    "               histories (--history-csv, --out), optimisation progress; no server needed\n"
+    "               ('titan-client plot --help')\n"
     "\n"
     "Wind files (--wind): the project's CSV (data/winds/*.csv) or a University of Wyoming\n"
     "TEXT:LIST upper-air sounding, detected by content (docs/protocol.md). No --wind: calm.\n"
@@ -49,6 +53,9 @@ constexpr const char* kUsage =
 
 int main(int argc, char** argv) {
   try {
+    // plot has its own options and needs no DDS.
+    if (argc > 1 && std::string(argv[1]) == "plot")
+      return titan::client::RunPlot(argc, argv, false);
     const titan::util::CommandLine cl(
         argc, argv, 1,
         {{"domain", true, "DDS domain id, 0..232 (default: $TITAN_DDS_DOMAIN or 0)", "ID"},

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "client/plot_command.h"
 #include "client/top_commands.h"
 #include "common/util/command_line.h"
 
@@ -31,6 +32,11 @@ constexpr const char* kUsage =
     "               controls subject to its constraints (SQP, finite differences in parallel).\n"
     "  table6       The paper's Table 6: 3-DOF optimisation, 6-DOF simulation of its controls,\n"
     "               6-DOF optimisation, without and with a wind (minutes).\n"
+    "  plot         Draw one figure (PNG and SVG, gnuplot): thrust-fit (Fig. 2), wind\n"
+    "               (Fig. 4), alpha (Fig. 5), pitch-rate (Fig. 6), loads, convergence;\n"
+    "               from its own flights and fits, or from history files.\n"
+    "  dossier      Rerun the validation: the report with Tables 2, 4, 5 and 6 beside the\n"
+    "               paper's, and its figures, into --out DIR (--quick: short optimisations).\n"
     "\n"
     "Run 'titan-top COMMAND --help' for a command's options.\n"
     "Exit codes: 0 success, 1 the job failed (a flight that did not reach orbit, an\n"
@@ -60,6 +66,8 @@ int main(int argc, char** argv) {
     if (command == "autopilot") return titan::client::RunAutopilot(argc, argv);
     if (command == "optimize") return titan::client::RunOptimize(argc, argv);
     if (command == "table6") return titan::client::RunTable6(argc, argv);
+    if (command == "plot") return titan::client::RunPlot(argc, argv, true);
+    if (command == "dossier") return titan::client::RunDossier(argc, argv);
     std::cerr << "titan-top: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -12,5 +12,7 @@ int RunSimulate(int argc, const char* const* argv);
 int RunAutopilot(int argc, const char* const* argv);
 int RunOptimize(int argc, const char* const* argv);
 int RunTable6(int argc, const char* const* argv);
+//! dossier --out DIR: the validation report and its figures (client/dossier_command.cc).
+int RunDossier(int argc, const char* const* argv);
 
 }  // namespace titan::client

@@ -86,3 +86,56 @@ set_tests_properties(titan_top_autopilot PROPERTIES
 add_test(NAME titan_top_simulate_rejects_missing_wind COMMAND titan-top simulate --wind /nonexistent.csv)
 set_tests_properties(titan_top_simulate_rejects_missing_wind PROPERTIES
   PASS_REGULAR_EXPRESSION "/nonexistent.csv: cannot open")
+
+# Plots (gnuplot) and the validation dossier. The plot commands answer bad input with exit 2 and
+# a message naming what is wrong; a missing gnuplot is a failure (exit 1) that names gnuplot.
+set(TITAN_EXPECT_EXIT ${CMAKE_CURRENT_SOURCE_DIR}/validation/expect_exit.sh)
+set(TITAN_PLOT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/validation/data)
+add_test(NAME titan_top_plot_help COMMAND titan-top plot --help)
+set_tests_properties(titan_top_plot_help PROPERTIES
+  PASS_REGULAR_EXPRESSION "fig2-srm-thrust-fit.*fig4-wind-profile.*fig5-angle-of-attack.*fig6-body-pitch-rate.*loads-qalpha-qbeta.*convergence-history")
+add_test(NAME titan_top_plot_rejects_unknown_kind
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "unknown plot kind 'histogram'" $<TARGET_FILE:titan-top> plot histogram)
+add_test(NAME titan_top_plot_rejects_missing_file
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "/nonexistent/history.csv: cannot open"
+                 $<TARGET_FILE:titan-top> plot alpha /nonexistent/history.csv)
+add_test(NAME titan_top_plot_rejects_csv_without_column
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "client_history.csv: no column q_dps \\(body pitch rate, deg/s\\)"
+                 $<TARGET_FILE:titan-top> plot pitch-rate ${TITAN_PLOT_DATA}/client_history.csv)
+add_test(NAME titan_top_plot_rejects_bad_reference
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "option --reference: 'fast' is not cvodes or an RKL3 step"
+                 $<TARGET_FILE:titan-top> plot alpha --reference fast)
+add_test(NAME titan_top_plot_thrust_fit_without_gnuplot
+         COMMAND ${CMAKE_COMMAND} -E env TITAN_GNUPLOT=/nonexistent/gnuplot
+                 ${TITAN_EXPECT_EXIT} 1 "cannot run gnuplot \\('/nonexistent/gnuplot'\\)"
+                 $<TARGET_FILE:titan-top> plot thrust-fit --out ${CMAKE_CURRENT_BINARY_DIR}/no-gnuplot)
+add_test(NAME dossier_quick
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/dossier_test.py $<TARGET_FILE:titan-top>)
+set_tests_properties(dossier_quick PROPERTIES LABELS validation TIMEOUT 600)
+if(TITAN_BUILD_SERVICE)
+  add_test(NAME titan_client_plot_help COMMAND titan-client plot --help)
+  set_tests_properties(titan_client_plot_help PROPERTIES
+    PASS_REGULAR_EXPRESSION "Usage: titan-client plot KIND")
+  add_test(NAME titan_client_plot_rejects_unknown_kind
+           COMMAND ${TITAN_EXPECT_EXIT} 2 "unknown plot kind 'histogram'"
+                   $<TARGET_FILE:titan-client> plot histogram x.csv)
+  add_test(NAME titan_client_plot_needs_an_input
+           COMMAND ${TITAN_EXPECT_EXIT} 2 "plot alpha: no input file" $<TARGET_FILE:titan-client> plot alpha)
+  add_test(NAME titan_client_plot_rejects_missing_file
+           COMMAND ${TITAN_EXPECT_EXIT} 2 "/nonexistent/progress.jsonl: cannot open"
+                   $<TARGET_FILE:titan-client> plot convergence /nonexistent/progress.jsonl)
+  add_test(NAME titan_client_plot_rejects_csv_without_column
+           COMMAND ${TITAN_EXPECT_EXIT} 2 "client_history.csv: no column q_dps \\(body pitch rate, deg/s\\)"
+                   $<TARGET_FILE:titan-client> plot pitch-rate ${TITAN_PLOT_DATA}/client_history.csv)
+  add_test(NAME titan_client_plot_rejects_progress_without_iterations
+           COMMAND ${TITAN_EXPECT_EXIT} 2 "client_history.csv: no column iteration \\(iteration number\\)"
+                   $<TARGET_FILE:titan-client> plot convergence ${TITAN_PLOT_DATA}/client_history.csv)
+  add_test(NAME plot_from_files
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/plot_files_test.py $<TARGET_FILE:titan-top>
+                   $<TARGET_FILE:titan-client>)
+else()
+  add_test(NAME plot_from_files
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/plot_files_test.py $<TARGET_FILE:titan-top>
+                   $<TARGET_FILE:titan-top>)
+endif()
+set_tests_properties(plot_from_files PROPERTIES LABELS validation TIMEOUT 300)

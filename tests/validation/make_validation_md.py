@@ -1,8 +1,14 @@
 #!/usr/bin/env python3
-"""Writes docs/validation.md: the paper's Tables 4, 5 and 6 beside this project's flights.
+"""Writes docs/validation.md: the paper's Tables 2, 4, 5 and 6 beside this project's flights.
 
 Usage: tests/validation/make_validation_md.py BUILD_DIR [OUT]  (runs BUILD_DIR/client/titan-top)
+       tests/validation/make_validation_md.py --top TITAN_TOP [--quick] [--max-iterations N] OUT
+
+The single source of the validation tables: `titan-top dossier` runs this script with --top
+(itself) and adds the figures. --quick: Table 6 with short optimisations (--max-iterations,
+default 2), for tests; its figures are then not converged.
 """
+import argparse
 import csv
 import json
 import math
@@ -12,10 +18,31 @@ import subprocess
 import sys
 import tempfile
 
-build = sys.argv[1]
-out_path = sys.argv[2] if len(sys.argv) > 2 else "docs/validation.md"
-top = build + "/client/titan-top"
+parser = argparse.ArgumentParser(description="Writes the validation report (Markdown).")
+parser.add_argument("paths", nargs="+", help="BUILD_DIR [OUT], or OUT with --top")
+parser.add_argument("--top", help="the titan-top program (default: BUILD_DIR/client/titan-top)")
+parser.add_argument("--quick", action="store_true", help="short Table 6 optimisations")
+parser.add_argument("--max-iterations", type=int, default=None,
+                    help="Table 6 iteration limit (default: 200, 2 with --quick)")
+args = parser.parse_args()
+if args.top:
+    if len(args.paths) != 1:
+        sys.exit("make_validation_md.py: with --top give only OUT")
+    top, out_path = args.top, args.paths[0]
+else:
+    if len(args.paths) > 2:
+        sys.exit("make_validation_md.py: BUILD_DIR [OUT]")
+    top = args.paths[0] + "/client/titan-top"
+    out_path = args.paths[1] if len(args.paths) > 1 else "docs/validation.md"
+max_iterations = args.max_iterations if args.max_iterations is not None else (2 if args.quick else 200)
+if max_iterations < 0:
+    sys.exit("make_validation_md.py: --max-iterations must be >= 0")
+top = os.path.abspath(top)
+out_path = os.path.abspath(out_path)
+if not os.access(top, os.X_OK):
+    sys.exit("make_validation_md.py: %s is not an executable titan-top" % top)
 root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+os.chdir(root)  # the bundled data (data/winds/...) are named from the source tree
 
 
 def simulate(*args, model="3dof"):
@@ -93,7 +120,8 @@ def optimize(*args):
     return json.loads(run.stdout), run.stderr.count("iteration ")
 
 
-run6 = subprocess.run([top, "table6", "--json", "--threads", "2", "--max-iterations", "200"], capture_output=True, text=True)
+run6 = subprocess.run([top, "table6", "--json", "--threads", "2", "--max-iterations", str(max_iterations)],
+                      capture_output=True, text=True)
 if not run6.stdout:
     sys.exit("titan-top table6 failed: %s" % run6.stderr)
 table6 = json.loads(run6.stdout)
@@ -142,6 +170,26 @@ for kick, rates, accels in SCAN:
                       "%.0f lb" % r["margin_lb"] if reached else "does not reach orbit"))
     shutil.rmtree(d)
 ef = {e["name"]: e["time_s"] for e in f["events"]}
+
+
+def fit_rows():
+    """(column, [points, knots, sse, max dev %, area %]) of `titan-top fit-report`."""
+    run = subprocess.run([top, "fit-report"], capture_output=True, text=True)
+    if run.returncode != 0:
+        sys.exit("titan-top fit-report failed: %s" % run.stderr)
+    lines = run.stdout.splitlines()
+    rows = []
+    for i, line in enumerate(lines):
+        if line.startswith("Cubic spline fit: ") and i + 3 < len(lines):
+            column = line[len("Cubic spline fit: "):].split(" against ")[0]
+            cells = [c.strip() for c in lines[i + 3].strip().strip("|").split("|")]
+            rows.append((column, cells))
+    if not rows:
+        sys.exit("titan-top fit-report printed no fit: %s" % run.stdout)
+    return rows
+
+
+table2 = fit_rows()
 paper = [
     ("go_inertial", "Go-inertial", -4.0), ("srm_ignition", "SRM ignition", 0.0),
     ("roll_start", "Roll maneuver to flight azimuth", 6.0), ("roll_end", "End roll maneuver", 9.0),
@@ -175,7 +223,7 @@ def table6_section(t, same_controls_gap):
     for r in t["rows"]:
         out.append("| %s | %.1f | %s | %.1f | %s |" % (r["name"], r["calm"]["margin_lb"], fig(r["paper_calm_lb"]),
                                                        r["wind"]["margin_lb"], fig(r["paper_wind_lb"])))
-    out.append("| Six-DOF TOP, NAVE partials | (not yet) | 2145.2 | (not yet) | N/A |")
+    out.append("| Six-DOF TOP, NAVE partials | not yet available | 2145.2 | not yet available | N/A |")
     out += ["", "How each ran, and every method's controls flown in 6-DOF against the mission's",
             "constraints (the q-alpha and q-beta limits included; the classical rows are optimised",
             "without them). \"95 %\" is the first iteration whose margin is within 5 % of the gain",
@@ -244,7 +292,7 @@ def table6_section(t, same_controls_gap):
                rows["three_dof_loads"]["calm"]["iterations"], rows["three_dof_loads"]["wind"]["iterations"],
                rows["six_dof_central"]["calm"]["iteration_95_margin"], rows["six_dof_central"]["calm"]["iterations"],
                rows["six_dof_central"]["wind"]["iteration_95_margin"], rows["six_dof_central"]["wind"]["iterations"]),
-            "- NAVE partials (the paper's last row) are not built yet."]
+            "- NAVE partials (the paper's last row): not yet available."]
     return out, rows
 
 kinds = {
@@ -259,10 +307,25 @@ kinds = {
 L = ["# Validation and calibration against the paper", "",
      "What this project reproduces of the paper's tables, each figure labelled as **calibration** (a",
      "number the bundled data were tuned to reproduce) or a **check** (a result nobody tuned for).",
-     "Written by `tests/validation/make_validation_md.py BUILD_DIR` from `titan-top simulate --json`",
+     "Written by `titan-top dossier` (through `tests/validation/make_validation_md.py`) from `titan-top simulate --json`",
      "(calm wind at 0.5 s and 0.04 s, and the bundled severe wind). The calibration is made on the",
      "3-DOF flight (issue of the mission data); the 6-DOF flight (the default) flies the same",
-     "controls. Table 6 below runs the optimiser; the NAVE partials follow.", "",
+     "controls. Table 6 below runs the optimiser; the NAVE partials are not yet available.", ""]
+if args.quick:
+    L += ["**Quick run** (`--quick`): Table 6 with at most %d iterations per optimisation, so its"
+          % max_iterations,
+          "margins and the statements about them are not those of converged optimisations.", ""]
+L += ["## Table 2: curve-fit accuracy (SRM table)", "",
+      "`titan-top fit-report`: the bundled SRM table (one motor) replaced by a least-squares cubic",
+      "spline with the paper's 44 knots; errors normalised by the table's largest value. The",
+      "paper's stage I, stage II and polynomial (mass-property) rows have no counterpart here yet.", "",
+      "| sample data | points | knots | sum of squared errors | % of max. deviation | difference in area under curve, % | kind |",
+      "|---|---|---|---|---|---|---|",
+      "| paper: Stage 0, SRM thrust | 200+ | 44 | 2.861E-4 | 2.860E-1 | -2.274E-2 | paper |"]
+names = {"thrust_vac_N": "Stage 0, SRM vacuum thrust", "flow_kg_s": "Stage 0, SRM propellant flow"}
+for column, cells in table2:
+    L.append("| %s | %s | %s | %s | %s | %s | check |" % ((names.get(column, column),) + tuple(cells[:5])))
+L += ["",
      "## Table 4: events (calm wind)", "",
      "| event | paper, 6-DOF TOP (0.5 s) | 6-DOF, RKL3 0.5 s | 6-DOF, RKL3 0.04 s | 3-DOF, RKL3 0.5 s | 3-DOF, RKL3 0.04 s | kind |",
      "|---|---|---|---|---|---|---|"]
