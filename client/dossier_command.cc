@@ -94,7 +94,7 @@ int RunDossier(int argc, const char* const* argv) {
            "                         optimisation with finite differences (its CSV beside);\n"
            "                         NAVE partials: not yet available\n"
            "each as .png and .svg. Minutes on 2 cores (Table 6 alone about two); --quick in\n"
-           "about a minute. No benchmarks are run.\n\nOptions:\n"
+           "under a minute. No benchmarks are run.\n\nOptions:\n"
         << cl.OptionsHelp();
     return 0;
   }

@@ -162,6 +162,7 @@ int RunPlot(int argc, const char* const* argv, bool engine) {
   const PlotFormats formats = ParsePlotFormats(cl.GetString("format", "png,svg"));
   const double t_start = cl.GetDouble("t-start", 1.0);
   const double t_end = ReadPositive(cl, "t-end", 131.0);
+  CheckTimeWindow(t_start, t_end);
   const bool single = kind == "thrust-fit" || kind == "wind" || kind == "loads";
   if (single && files.size() > 1) {
     throw std::invalid_argument("plot " + kind + ": one input file, not " +

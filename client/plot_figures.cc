@@ -44,19 +44,25 @@ double Interpolate(const std::vector<double>& t, const std::vector<double>& v, d
   return v[lo] + u * (v[hi] - v[lo]);
 }
 
-void CheckWindow(double t_start, double t_end) {
+}  // namespace
+
+void CheckTimeWindow(double t_start, double t_end) {
   if (!(t_end > t_start)) {
-    throw std::invalid_argument("option --t-end: " + std::to_string(t_end) +
-                                " s is not after --t-start " + std::to_string(t_start) + " s");
+    char message[128];
+    std::snprintf(message, sizeof message, "option --t-end: %g s is not after --t-start %g s",
+                  t_end, t_start);
+    throw std::invalid_argument(message);
   }
 }
+
+namespace {
 
 // One quantity of every run against time over [t_start, t_end].
 PlotSpec TimeFigure(const std::vector<RunTable>& runs, double t_start, double t_end,
                     const char* column, const char* what, const std::string& title,
                     const std::string& y_label) {
   if (runs.empty()) throw std::invalid_argument(title + ": no runs to plot");
-  CheckWindow(t_start, t_end);
+  CheckTimeWindow(t_start, t_end);
   PlotSpec spec;
   spec.title = title;
   spec.x_label = "time from SRM ignition, s";
@@ -218,7 +224,7 @@ PlotSpec PitchRateFigure(const std::vector<RunTable>& runs, double t_start, doub
 }
 
 PlotSpec LoadsFigure(const RunTable& run, const LoadLimits& limits, double t_start, double t_end) {
-  CheckWindow(t_start, t_end);
+  CheckTimeWindow(t_start, t_end);
   const auto& t = run.Column({"time_s", "t_s"}, "time, s");
   const auto& q = run.Column({"q_Pa", "q_pa"}, "dynamic pressure, Pa");
   const auto& alpha = run.Column({"alpha_deg"}, "angle of attack, deg");

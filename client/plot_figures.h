@@ -34,6 +34,9 @@ PlotSpec ThrustFitFigure(const mission::CsvTable& table, const std::string& x, c
 //! altitude (kft): the rows as points and the profile's interpolant as lines.
 PlotSpec WindFigure(const environment::WindProfile& wind, const std::string& source);
 
+//! Throws std::invalid_argument naming --t-end and --t-start unless t_end > t_start.
+void CheckTimeWindow(double t_start, double t_end);
+
 //! Fig. 5 (alpha_deg) and Fig. 6 (q_dps) against time over [t_start, t_end] s, one curve per
 //! run; the largest difference of each later run from the first (the first interpolated
 //! linearly at the later run's times) as a percentage of the first run's peak in the note.

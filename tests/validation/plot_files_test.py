@@ -7,6 +7,8 @@ progress lines and an iteration CSV, alpha from a titan-client history CSV.
 Usage: plot_files_test.py TITAN_TOP PLOTTER  (PLOTTER: titan-client, or titan-top without the
 service)
 """
+import csv
+import json
 import os
 import shutil
 import subprocess
@@ -39,6 +41,18 @@ try:
         f.write("# an iteration history in the dossier's format\n"
                 "iteration,margin_lb,max_violation,evaluations,elapsed_s\n"
                 "0,2155.8,0.5,29,0.8\n1,3100.2,0.02,58,1.6\n2,3500.0,0,87,2.4\n")
+    # A result JSON in the form of `titan-client --out` (client/result_report.cc ResultJson)
+    # with its history rows, made from the 0.5 s flight's CSV.
+    result_json = os.path.join(tmp, "result.json")
+    with open(h05) as f:
+        rows = list(csv.DictReader(f))
+    history = [{"t_s": float(r["time_s"]), "altitude_m": float(r["altitude_m"]),
+                "mach": float(r["mach"]), "q_pa": float(r["q_Pa"]),
+                "alpha_deg": float(r["alpha_deg"]), "beta_deg": float(r["beta_deg"]),
+                "thrust_n": float(r["thrust_N"]), "mass_kg": float(r["mass_kg"])}
+               for r in rows[::4]] if rows else []
+    with open(result_json, "w") as f:
+        json.dump({"status": "SIMULATED", "model": "6dof", "history": history}, f)
     cases = [
         ("alpha", ["RKL3 0.5 s=" + h05, "RKL3 1 s=" + h1]),
         ("pitch-rate", ["RKL3 0.5 s=" + h05, "RKL3 1 s=" + h1, "--t-end", "200"]),
@@ -46,6 +60,7 @@ try:
         ("convergence", ["finite differences=" + os.path.join(data, "client_progress.jsonl"),
                          "dossier CSV=" + iterations]),
         ("alpha", [os.path.join(data, "client_history.csv"), "--t-end", "20"]),
+        ("loads", ["result JSON=" + result_json, "--qalpha-limit", "3300"]),
     ]
     for n, (kind, args) in enumerate(cases):
         stem = os.path.join(tmp, "%d-%s" % (n, kind))
