@@ -281,7 +281,7 @@ PlotSpec ConvergenceFigure(const std::vector<RunTable>& runs) {
   spec.y_label = "stage II propellant margin, lb (solid)";
   spec.y2_label = "largest constraint violation, constraint units (dashed, log; 0 not shown)";
   spec.log_y2 = true;
-  spec.key = "below";
+  spec.key = "outside top center horizontal";
   double last = 0.0;
   for (const auto& run : runs) {
     for (double i : run.Column({"iteration"}, "iteration number")) last = std::max(last, i);
