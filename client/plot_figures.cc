@@ -93,9 +93,11 @@ PlotSpec TimeFigure(const std::vector<RunTable>& runs, double t_start, double t_
     for (std::size_t k = 0; k < t0.size(); ++k) {
       if (t0[k] >= t_start && t0[k] <= t_end) peak = std::max(peak, std::abs(v0[k]));
     }
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      if (t[k] < t_start || t[k] > t_end) continue;
-      worst = std::max(worst, std::abs(v[k] - Interpolate(t0, v0, t[k])));
+    // At the first run's times, this run interpolated (as docs/validation.md compares 0.5 s
+    // against a finer history).
+    for (std::size_t k = 0; k < t0.size(); ++k) {
+      if (t0[k] < t_start || t0[k] > t_end) continue;
+      worst = std::max(worst, std::abs(v0[k] - Interpolate(t, v, t0[k])));
     }
     if (peak > 0.0) {
       char line[200];

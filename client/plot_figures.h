@@ -38,8 +38,8 @@ PlotSpec WindFigure(const environment::WindProfile& wind, const std::string& sou
 void CheckTimeWindow(double t_start, double t_end);
 
 //! Fig. 5 (alpha_deg) and Fig. 6 (q_dps) against time over [t_start, t_end] s, one curve per
-//! run; the largest difference of each later run from the first (the first interpolated
-//! linearly at the later run's times) as a percentage of the first run's peak in the note.
+//! run; the largest difference of each later run from the first (the later run interpolated
+//! linearly at the first run's times) as a percentage of the first run's peak in the note.
 PlotSpec AlphaFigure(const std::vector<RunTable>& runs, double t_start, double t_end);
 PlotSpec PitchRateFigure(const std::vector<RunTable>& runs, double t_start, double t_end);
 
