@@ -70,6 +70,25 @@ AutopilotGains GainTable::At(double t) const {
   return g;
 }
 
+AutopilotGains GainTable::Slope(double t) const {
+  if (times_.empty() || t <= times_.front() || t >= times_.back()) return {};
+  const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+  const std::size_t k = static_cast<std::size_t>(it - times_.begin()) - 1;
+  const double inv = 1.0 / (times_[k + 1] - times_[k]);
+  auto slope = [inv](const ChannelGains& a, const ChannelGains& b) {
+    auto d = [inv](double x, double y) { return (y - x) * inv; };
+    return ChannelGains{d(a.attitude, b.attitude), d(a.attitude_integral, b.attitude_integral),
+                        d(a.rate, b.rate),         d(a.acceleration, b.acceleration),
+                        d(a.lateral, b.lateral),   d(a.integral, b.integral)};
+  };
+  AutopilotGains g;
+  for (std::size_t c = 0; c < 3; ++c) {
+    g.channel[c] = slope(gains_[k].channel[c], gains_[k + 1].channel[c]);
+    g.relief[c] = slope(gains_[k].relief[c], gains_[k + 1].relief[c]);
+  }
+  return g;
+}
+
 std::array<ChannelGains, 3> AutopilotGains::Blend(double r) const {
   std::array<ChannelGains, 3> out;
   for (std::size_t c = 0; c < 3; ++c) out[c] = titan::gnc::Blend(channel[c], relief[c], r);
@@ -107,6 +126,15 @@ bool AutopilotSchedule::empty() const {
 double LoadReliefRamp(double t, double start, double end, double ramp) {
   if (t <= start || t >= end) return 0.0;
   return std::min({1.0, (t - start) / ramp, (end - t) / ramp});
+}
+
+double LoadReliefRampSlope(double t, double start, double end, double ramp) {
+  if (t <= start || t >= end) return 0.0;
+  const double rise = (t - start) / ramp;
+  const double fall = (end - t) / ramp;
+  // The piece std::min picks in LoadReliefRamp (the first of equal ones).
+  if (1.0 <= rise && 1.0 <= fall) return 0.0;
+  return rise <= fall ? 1.0 / ramp : -1.0 / ramp;
 }
 
 }  // namespace titan::gnc

@@ -58,6 +58,9 @@ class GainTable {
 
   //! Interpolated gains at t [s]; all zero (open loop) for an empty table.
   AutopilotGains At(double t) const;
+  //! d(At)/dt [gain units / s] at t: the slope of the piece At(t) interpolates on (zero before
+  //! the first and from the last break point, and for an empty table).
+  AutopilotGains Slope(double t) const;
   bool empty() const { return times_.empty(); }
   const std::vector<double>& times() const { return times_; }  //!< [s] the break points
   const std::vector<AutopilotGains>& gains() const { return gains_; }
@@ -91,6 +94,9 @@ class AutopilotSchedule {
   AutopilotGains At(AutopilotPhase phase, double t) const {
     return tables_[static_cast<std::size_t>(phase)].At(t);
   }
+  AutopilotGains Slope(AutopilotPhase phase, double t) const {
+    return tables_[static_cast<std::size_t>(phase)].Slope(t);
+  }
   const GainTable& table(AutopilotPhase phase) const {
     return tables_[static_cast<std::size_t>(phase)];
   }
@@ -105,5 +111,7 @@ class AutopilotSchedule {
 //! Load-relief ramp r(t): 0 before start, rising linearly to 1 over `ramp` seconds, 1 until
 //! end - ramp, falling to 0 at end (start < end, 0 < ramp <= (end - start) / 2).
 double LoadReliefRamp(double t, double start, double end, double ramp);
+//! d(LoadReliefRamp)/dt [1/s] at t: of the piece LoadReliefRamp(t) takes (0 where it is 0 or 1).
+double LoadReliefRampSlope(double t, double start, double end, double ramp);
 
 }  // namespace titan::gnc

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "common/dynamics/air_data.h"
@@ -153,19 +154,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
 
   //! The jets of the schedule's rates and accelerations: constants, plus the seeds.
   void SetTangentSeeds(const std::vector<OpenLoopSeed>& seeds) {
-    const auto& segments = modes_.schedule().segments();
-    segment_rate_.assign(segments.size(), TangentVector3());
-    segment_accel_.assign(segments.size(), TangentVector3());
-    for (std::size_t k = 0; k < segments.size(); ++k) {
-      for (int a = 0; a < 3; ++a) {
-        segment_rate_[k][a] = TangentScalar(segments[k].rate_B[a]);
-        segment_accel_[k][a] = TangentScalar(segments[k].accel_B[a]);
-      }
-    }
-    for (const auto& seed : seeds) {
-      auto& jets = seed.acceleration ? segment_accel_ : segment_rate_;
-      jets[seed.segment][seed.axis].v[seed.direction] = 1.0;
-    }
+    rate_jets_.emplace(modes_.schedule(), seeds);
   }
 
   void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
@@ -373,20 +362,10 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     return e;
   }
 
-  // AscentModes::OpenLoopRate in jets: the segments active at the phase time, with the seeds.
+  // AscentModes::OpenLoopRate in jets (open-loop steering off the pad).
   TangentVector3 OpenLoopRate(const TangentScalar& t) const {
-    TangentVector3 w(TangentScalar(0.0), TangentScalar(0.0), TangentScalar(0.0));
-    const auto& segments = modes_.schedule().segments();
-    if (segment_rate_.size() != segments.size()) {
-      throw std::logic_error("Flight3Dof: the tangent seeds were not set");
-    }
-    const double phase = modes_.phase_time();
-    for (std::size_t k = 0; k < segments.size(); ++k) {
-      if (!(phase >= segments[k].t_start && phase < segments[k].t_end)) continue;
-      const TangentScalar since = t - segments[k].t_start;
-      for (int a = 0; a < 3; ++a) w[a] += segment_rate_[k][a] + segment_accel_[k][a] * since;
-    }
-    return w;
+    if (!rate_jets_) throw std::logic_error("Flight3Dof: the tangent seeds were not set");
+    return rate_jets_->Rate(t, modes_.phase_time());
   }
 
   AscentModes modes_;
@@ -395,8 +374,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   double quaternion_gain_;
   bool ideal_load_relief_;
   double mission_epoch_angle_;
-  std::vector<TangentVector3> segment_rate_;   // [rad/s] jets of w_k
-  std::vector<TangentVector3> segment_accel_;  // [rad/s^2] jets of wdot_k
+  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
   mutable TangentScalar stage1_ignition_;      // [s] time jet of stage I ignition
   double load_relief_start_;                   // [s]
   double load_relief_end_;                     // [s]
@@ -430,8 +408,12 @@ double EffectiveQuaternionGain(const FlightOptions& options) {
   return k;
 }
 
-FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindProfile* wind,
-                     const FlightOptions& options, bool keep_history) {
+namespace {
+
+// Fly3Dof, and with seeds (not null) its variational pass (see Fly6Dof's twin).
+FlightResult Fly(const mission::Mission& mission, const environment::WindProfile* wind,
+                 const FlightOptions& options, bool keep_history, const TangentSeeds* seeds,
+                 TangentFlightResult* tangent) {
   std::string why;
   if (!options.integrator.Validate(&why)) throw std::invalid_argument(why);
   if (options.use_cvodes && !options.cvodes.Validate(&why)) throw std::invalid_argument(why);
@@ -442,6 +424,24 @@ FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindPro
   flight.set_thresholds(staging, heating);
   const double load_relief_start = mission.event(EventId::kLoadReliefStart).time;
   const double load_relief_end = mission.event(EventId::kLoadReliefEnd).time;
+  std::optional<TangentTracker> tracker;
+  if (seeds != nullptr) {
+    if (options.use_cvodes) {
+      throw std::invalid_argument(
+          "FlightOptions.use_cvodes: the variational pass follows the fixed-step integrators "
+          "only");
+    }
+    if (options.ideal_load_relief) {
+      throw std::invalid_argument(
+          "FlightOptions.ideal_load_relief: the variational pass does not cover it yet");
+    }
+    seeds->Validate(flight.modes().schedule().segments().size(), kStateSize);
+    flight.SetTangentSeeds(seeds->open_loop);
+    const double t0 = mission.event(EventId::kGoInertial).time;
+    tracker.emplace(options.integrator.tableau, flight, TangentScalar(t0),
+                    InitialJets(flight.InitialState(t0), seeds->initial_state));
+    tracker->StopAfter(seeds->stop_after);
+  }
 
   FlightResult result;
   auto observe = [&](double t, const Eigen::VectorXd& x) {
@@ -454,102 +454,39 @@ FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindPro
     if (stage0) {
       result.max_dynamic_pressure = std::max(result.max_dynamic_pressure, s.dynamic_pressure);
     }
-    if (t >= load_relief_start && t <= load_relief_end) {
+    if (relief) {
       result.max_q_alpha = std::max(result.max_q_alpha, std::abs(s.dynamic_pressure * s.alpha));
       result.max_q_beta = std::max(result.max_q_beta, std::abs(s.dynamic_pressure * s.beta));
     }
     if (keep_history) result.history.push_back(s);
+    if (tracker && tracker->active()) {
+      tangent->samples.push_back(flight.TangentSampleAt(tracker->t(), tracker->x()));
+    }
   };
-  RunFlight(mission, options, flight, specs, observe, &result);
+  RunFlight(mission, options, flight, specs, observe, &result, tracker ? &*tracker : nullptr);
+  if (tracker) {
+    tangent->t_end = tracker->t();
+    tangent->x_end = tracker->x();
+  }
   return result;
+}
+
+}  // namespace
+
+FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindProfile* wind,
+                     const FlightOptions& options, bool keep_history) {
+  return Fly(mission, wind, options, keep_history, nullptr, nullptr);
 }
 
 }  // namespace titan::sim
 
 namespace titan::sim {
 
-void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const {
-  std::vector<bool> used(kTangentWidth, false);
-  for (std::size_t i = 0; i < open_loop.size(); ++i) {
-    const OpenLoopSeed& s = open_loop[i];
-    const std::string who = "TangentSeeds.open_loop[" + std::to_string(i) + "]: ";
-    if (s.direction < 0 || s.direction >= kTangentWidth) {
-      throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
-                                  " is outside [0, " + std::to_string(kTangentWidth) + ")");
-    }
-    if (used[static_cast<std::size_t>(s.direction)]) {
-      throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
-                                  " is seeded twice");
-    }
-    used[static_cast<std::size_t>(s.direction)] = true;
-    if (s.axis < 0 || s.axis > 2) {
-      throw std::invalid_argument(who + "axis " + std::to_string(s.axis) + " is not 0, 1 or 2");
-    }
-    if (s.segment >= schedule_segments) {
-      throw std::invalid_argument(who + "segment " + std::to_string(s.segment) +
-                                  " is outside the schedule's " +
-                                  std::to_string(schedule_segments) + " segments");
-    }
-  }
-  if (initial_state.size() != 0 &&
-      (initial_state.rows() != state_size || initial_state.cols() != kTangentWidth)) {
-    throw std::invalid_argument(
-        "TangentSeeds.initial_state is " + std::to_string(initial_state.rows()) + " x " +
-        std::to_string(initial_state.cols()) + "; it must be " + std::to_string(state_size) +
-        " x " + std::to_string(kTangentWidth) + " (or empty)");
-  }
-}
-
 TangentFlightResult Fly3DofTangent(const mission::Mission& mission,
                                    const environment::WindProfile* wind,
                                    const FlightOptions& options, const TangentSeeds& seeds) {
-  std::string why;
-  if (!options.integrator.Validate(&why)) throw std::invalid_argument(why);
-  if (options.use_cvodes) {
-    throw std::invalid_argument(
-        "FlightOptions.use_cvodes: the variational pass follows the fixed-step integrators only");
-  }
-  if (options.ideal_load_relief) {
-    throw std::invalid_argument(
-        "FlightOptions.ideal_load_relief: the variational pass does not cover it yet");
-  }
-  Flight3Dof flight(mission, wind, options);
-  seeds.Validate(flight.modes().schedule().segments().size(), kStateSize);
-  flight.SetTangentSeeds(seeds.open_loop);
-  double staging = 0.0;
-  double heating = 0.0;
-  const auto specs = MissionEventSpecs(mission, &staging, &heating);
-  flight.set_thresholds(staging, heating);
-
-  const double t0 = mission.event(EventId::kGoInertial).time;
-  const Eigen::VectorXd x0 = flight.InitialState(t0);
-  TangentVector x0_jet(kStateSize);
-  for (int i = 0; i < kStateSize; ++i) {
-    x0_jet[i] = TangentScalar(x0[i]);
-    if (seeds.initial_state.size() != 0) x0_jet[i].v = seeds.initial_state.row(i).transpose();
-  }
-  TangentTracker tracker(options.integrator.tableau, flight, TangentScalar(t0), x0_jet);
-  tracker.StopAfter(seeds.stop_after);
-
   TangentFlightResult out;
-  FlightResult& result = out.flight;
-  const double load_relief_start = mission.event(EventId::kLoadReliefStart).time;
-  const double load_relief_end = mission.event(EventId::kLoadReliefEnd).time;
-  auto observe = [&](double t, const Eigen::VectorXd& x) {
-    const FlightSample s = flight.Sample(t, x);
-    if (flight.modes().in_stage0()) {
-      result.max_dynamic_pressure = std::max(result.max_dynamic_pressure, s.dynamic_pressure);
-    }
-    if (t >= load_relief_start && t <= load_relief_end) {
-      result.max_q_alpha = std::max(result.max_q_alpha, std::abs(s.dynamic_pressure * s.alpha));
-      result.max_q_beta = std::max(result.max_q_beta, std::abs(s.dynamic_pressure * s.beta));
-    }
-    result.history.push_back(s);
-    if (tracker.active()) out.samples.push_back(flight.TangentSampleAt(tracker.t(), tracker.x()));
-  };
-  RunFlight(mission, options, flight, specs, observe, &result, &tracker);
-  out.t_end = tracker.t();
-  out.x_end = tracker.x();
+  out.flight = Fly(mission, wind, options, true, &seeds, &out);
   return out;
 }
 

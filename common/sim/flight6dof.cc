@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "common/dynamics/air_data.h"
@@ -17,6 +18,11 @@
 #include "common/sim/ascent_modes.h"
 #include "common/sim/engine_set.h"
 #include "common/sim/flight_runner.h"
+#include "common/sim/tangent_flight.h"
+#include "common/sim/tangent_models.h"
+#include "common/sim/tangent_tracker.h"
+#include "common/sim/tangent_vehicle.h"
+#include "common/util/messages.h"
 
 namespace titan::sim {
 
@@ -61,7 +67,20 @@ struct Evaluation {
   bool limited = false;
 };
 
-class Flight6Dof final : public HybridSystem {
+// The equations of motion at one (t, x) in jets (what the tangent pass reads).
+struct TangentEvaluation {
+  TangentVector xdot;
+  TangentAirData air;
+  TangentScalar thrust;        // [N]
+  TangentScalar sensed_axial;  // [m/s^2]
+  TangentScalar weight;        // [N]
+};
+
+TangentVector3 Constant3(const Eigen::Vector3d& v) {
+  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
+}
+
+class Flight6Dof final : public HybridSystem, public TangentSystem {
  public:
   Flight6Dof(const mission::Mission& mission, const env::WindProfile* wind,
              const FlightOptions& options, const gnc::AutopilotSchedule& autopilot)
@@ -72,6 +91,7 @@ class Flight6Dof final : public HybridSystem {
         vehicle_(mission.vehicle()),
         wind_(wind),
         quaternion_gain_(EffectiveQuaternionGain(options)),
+        epoch_angle_(mission.epoch_earth_rotation_angle()),
         autopilot_(autopilot),
         autopilot_breaks_(autopilot.BreakTimes()),
         load_relief_start_(mission.event(EventId::kLoadReliefStart).time),
@@ -113,6 +133,7 @@ class Flight6Dof final : public HybridSystem {
     // A new plant or a new kind of command: the attitude-error integral starts again.
     if (PhaseOf(modes_) != phase || modes_.steering() != steering) {
       x.segment<3>(kAttitudeIntegralIndex).setZero();
+      integral_reset_ = true;
     }
     InvalidateCache();
   }
@@ -175,6 +196,56 @@ class Flight6Dof final : public HybridSystem {
     const Eigen::Matrix3d R_IB = math::RotationMatrix(x.segment<4>(kAttitudeIndex));
     x.segment<3>(kRateIndex) = R_IB.transpose() * env::EarthAngularVelocity();
     return x;
+  }
+
+  // --- The variational pass (sim/tangent.h).
+
+  void SetTangentSeeds(const std::vector<OpenLoopSeed>& seeds) {
+    rate_jets_.emplace(modes_.schedule(), seeds);
+  }
+
+  void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
+                          TangentVector& xdot) const override {
+    xdot = TangentEvaluate(t, x).xdot;
+  }
+
+  TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
+                                 const TangentVector& x) const override {
+    if (name == "stage2_propellant") return x[kMassIndex] - modes_.Stage2DepletionMass();
+    if (name == "stage1_propellant") {
+      const auto& stage = vehicle_.stage(0);
+      return stage.depletable_propellant() - stage.total_flow() * (t - stage1_ignition_);
+    }
+    if (modes_.IsStateCondition(name)) {
+      throw std::logic_error("the variational pass does not cover the condition '" +
+                             std::string(name) + "' yet");
+    }
+    const TangentEvaluation e = TangentEvaluate(t, x);
+    if (name == "liftoff") return e.thrust - e.weight;
+    if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
+    if (name == "heating") {
+      const TangentScalar& V = e.air.airspeed;
+      return 0.5 * e.air.density * V * V * V - heating_threshold_;
+    }
+    if (name == "ground") return e.air.height + 10.0;
+    const TangentVector3 p(x[0], x[1], x[2]);
+    const TangentVector3 v(x[3], x[4], x[5]);
+    const TangentVector3 a(e.xdot[3], e.xdot[4], e.xdot[5]);
+    return TangentMaxQCondition(p, v, a, e.air);
+  }
+
+  void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) const override {
+    if (name == "stage1_ignition") stage1_ignition_ = t;
+    if (integral_reset_) {
+      for (int i = 0; i < 3; ++i) x[kAttitudeIntegralIndex + i] = TangentScalar(0.0);
+      integral_reset_ = false;
+    }
+  }
+
+  //! The sample quantities the constraints read, in jets.
+  TangentSample TangentSampleAt(const TangentScalar& t, const TangentVector& x) const {
+    const TangentAirData air = TangentAir(t, x);
+    return {t, air.dynamic_pressure, air.alpha, air.beta};
   }
 
   void set_thresholds(double staging, double heating) {
@@ -335,10 +406,180 @@ class Flight6Dof final : public HybridSystem {
     return e;
   }
 
+  TangentVector3 OpenLoopRate(const TangentScalar& t) const {
+    if (!rate_jets_) throw std::logic_error("Flight6Dof: the tangent seeds were not set");
+    if (modes_.on_pad()) return Constant3(Eigen::Vector3d::Zero());
+    return rate_jets_->Rate(t, modes_.phase_time());
+  }
+
+  TangentAirData TangentAir(const TangentScalar& t, const TangentVector& x) const {
+    const TangentVector3 p(x[0], x[1], x[2]);
+    const TangentVector3 v(x[3], x[4], x[5]);
+    const TangentVector4 q(x[kAttitudeIndex], x[kAttitudeIndex + 1], x[kAttitudeIndex + 2],
+                           x[kAttitudeIndex + 3]);
+    const TangentMatrix3 R_IB = TangentRotationMatrix(q / sqrt(q.squaredNorm()));
+    const TangentScalar theta = epoch_angle_ + env::wgs84::kRotationRate * t;
+    return ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+  }
+
+  // Evaluate in jets. The autopilot's algebraic loop is differentiated through the converged
+  // solution c0 of the double Evaluate: the residual r(c, x) = c - law(c, x) vanishes there, so
+  // dc = -J^-1 dr|c0 with J = dr/dc, the loop's own Newton matrix.
+  TangentEvaluation TangentEvaluate(const TangentScalar& t, const TangentVector& x) const {
+    if (modes_.steering() != Steering::kOpenLoop) {
+      throw std::logic_error(
+          "the variational pass covers stage 0 (open-loop steering) only so far; it was asked "
+          "to go on into closed-loop steering at t = " +
+          util::Str(t.a) + " s");
+    }
+    Eigen::VectorXd x0(kStateSize);
+    for (int i = 0; i < kStateSize; ++i) x0[i] = x[i].a;
+    const Evaluation ev = Evaluate(t.a, x0);
+
+    TangentEvaluation e;
+    e.xdot.resize(kStateSize);
+    for (int i = 0; i < kStateSize; ++i) e.xdot[i] = TangentScalar(0.0);
+    const TangentVector3 p(x[0], x[1], x[2]);
+    const TangentVector3 v(x[3], x[4], x[5]);
+    const TangentScalar& m = x[kMassIndex];
+    const TangentVector4 q(x[kAttitudeIndex], x[kAttitudeIndex + 1], x[kAttitudeIndex + 2],
+                           x[kAttitudeIndex + 3]);
+    const TangentVector3 w(x[kRateIndex], x[kRateIndex + 1], x[kRateIndex + 2]);
+    const TangentVector4 q_cmd(x[kCommandQuaternionIndex], x[kCommandQuaternionIndex + 1],
+                               x[kCommandQuaternionIndex + 2], x[kCommandQuaternionIndex + 3]);
+    const TangentScalar xi0 = x[kIntegralIndex], xi1 = x[kIntegralIndex + 1];
+    const TangentVector3 attitude_integral(x[kAttitudeIntegralIndex], x[kAttitudeIntegralIndex + 1],
+                                           x[kAttitudeIntegralIndex + 2]);
+    const TangentVector3 w_E = Constant3(env::EarthAngularVelocity());
+    const TangentMatrix3 R_IB = TangentRotationMatrix(q / sqrt(q.squaredNorm()));
+    const TangentScalar theta = epoch_angle_ + env::wgs84::kRotationRate * t;
+    e.air = ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+    const TangentEngineSet engines =
+        TangentActiveEngines(vehicle_, modes_.srm_burning(), t - modes_.srm_ignition(),
+                             modes_.stage_burning(0), modes_.stage_burning(1), e.air.pressure);
+    e.thrust = engines.total_thrust;
+    const TangentVector3 g = TangentGravity(p);
+    e.weight = m * sqrt(g.squaredNorm());
+    e.xdot[kMassIndex] = -engines.flow;
+    const auto set3 = [&](int index, const TangentVector3& value) {
+      for (int i = 0; i < 3; ++i) e.xdot[index + i] = value[i];
+    };
+    const auto set4 = [&](int index, const TangentVector4& value) {
+      for (int i = 0; i < 4; ++i) e.xdot[index + i] = value[i];
+    };
+    set3(0, v);
+    if (modes_.on_pad()) {
+      e.sensed_axial = engines.total_thrust / m;
+      set3(3, w_E.cross(v));
+      const TangentVector3 w_E_B = R_IB.transpose() * w_E;
+      set4(kAttitudeIndex, TangentQuaternionRate(q, w_E_B, quaternion_gain_));
+      set4(kCommandQuaternionIndex, TangentQuaternionRate(q_cmd, w_E_B, quaternion_gain_));
+      return e;
+    }
+
+    const auto& model = vehicle_.model(modes_.configuration());
+    const TangentMassProperties mp = TangentMassPropertiesAt(model.mass_properties, m);
+    const TangentMatrix3 inertia_rate = mp.d_inertia_d_mass * (-engines.flow);
+    const TangentAeroLoads aero = TangentAeroLoadsAt(model.aerodynamics, e.air, mp.cg_B);
+
+    // Autopilot inputs (open-loop steering: the command is q_cmd).
+    const TangentMatrix3 R_cmd = TangentRotationMatrix(q_cmd / sqrt(q_cmd.squaredNorm()));
+    const TangentMatrix3 Re = R_IB.transpose() * R_cmd;
+    const TangentVector3 attitude_error(0.5 * (Re(2, 1) - Re(1, 2)), 0.5 * (Re(0, 2) - Re(2, 0)),
+                                        0.5 * (Re(1, 0) - Re(0, 1)));
+    const TangentScalar error_angle = sqrt(attitude_error.squaredNorm());
+    const bool error_limited = error_angle.a > kMaxAttitudeError;
+    const TangentVector3 error =
+        error_limited ? TangentVector3(attitude_error * (kMaxAttitudeError / error_angle))
+                      : attitude_error;
+    const TangentVector3 rate_error = w - Re * OpenLoopRate(t);
+    const gnc::AutopilotPhase phase = PhaseOf(modes_);
+    const gnc::AutopilotGains gains = autopilot_.At(phase, t.a);
+    const gnc::AutopilotGains slopes = autopilot_.Slope(phase, t.a);
+    const TangentScalar relief(
+        gnc::LoadReliefRamp(t.a, load_relief_start_, load_relief_end_, kLoadReliefRampDuration),
+        gnc::LoadReliefRampSlope(t.a, load_relief_start_, load_relief_end_,
+                                 kLoadReliefRampDuration) *
+            t.v);
+    TangentVector3 Ka, Ke, Kr, Kw, Kn, Ki;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto jet = [&](double value, double slope) {
+        return TangentScalar(value, slope * t.v);
+      };
+      const auto blend = [&](double(gnc::ChannelGains::*field)) {
+        const TangentScalar a = jet(gains.channel[c].*field, slopes.channel[c].*field);
+        const TangentScalar b = jet(gains.relief[c].*field, slopes.relief[c].*field);
+        return a + relief * (b - a);
+      };
+      const int ci = static_cast<int>(c);
+      Ka[ci] = blend(&gnc::ChannelGains::attitude);
+      Ke[ci] = blend(&gnc::ChannelGains::attitude_integral);
+      Kr[ci] = blend(&gnc::ChannelGains::rate);
+      Kw[ci] = blend(&gnc::ChannelGains::acceleration);
+      Kn[ci] = ci == gnc::kRoll ? TangentScalar(0.0) : blend(&gnc::ChannelGains::lateral);
+      Ki[ci] = blend(&gnc::ChannelGains::integral);
+    }
+    const TangentVector3 xi3(TangentScalar(0.0), xi0, xi1);
+    const TangentVector3 base_moment =
+        aero.moment_cg_B - inertia_rate * w - w.cross(mp.inertia_B * w);
+    const auto lateral = [&m](const TangentVector3& f) {
+      return TangentVector3(TangentScalar(0.0), -f.z() / m, f.y() / m);
+    };
+    // The residual at the converged c0, with c held: its derivative along the seeds.
+    const TangentVector3 c0 = Constant3(ev.control);
+    const TangentThrustLoads th0 = TangentThrustAt(engines, mp.cg_B, c0, false);
+    const TangentVector3 wdot0 = TangentSolveSpd(mp.inertia_B, base_moment + th0.moment_B);
+    const TangentVector3 n0 = lateral(aero.force_B + th0.force_B);
+    const TangentVector3 law = Ka.cwiseProduct(error) + Ke.cwiseProduct(attitude_integral) -
+                               Kr.cwiseProduct(rate_error) - Kw.cwiseProduct(wdot0) -
+                               Kn.cwiseProduct(n0 + Ki.cwiseProduct(xi3));
+    const TangentVector3 residual = c0 - law;
+    // J = dr/dc at c0 in double, as the loop forms it.
+    Eigen::Vector3d cg0, Kw0, Kn0;
+    Eigen::Matrix3d I0;
+    for (int i = 0; i < 3; ++i) {
+      cg0[i] = mp.cg_B[i].a;
+      Kw0[i] = Kw[i].a;
+      Kn0[i] = Kn[i].a;
+      for (int j = 0; j < 3; ++j) I0(i, j) = mp.inertia_B(i, j).a;
+    }
+    const ThrustLoads thd = ThrustAt(engines.values, cg0, ev.control, false);
+    Eigen::Matrix3d lateral_of = Eigen::Matrix3d::Zero();
+    lateral_of(1, 2) = -1.0 / m.a;
+    lateral_of(2, 1) = 1.0 / m.a;
+    const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
+                              Kw0.asDiagonal() * I0.llt().solve(thd.d_moment_dc) +
+                              Kn0.asDiagonal() * lateral_of * thd.d_force_dc;
+    Eigen::Matrix<double, 3, kTangentWidth> dr;
+    for (int i = 0; i < 3; ++i) dr.row(i) = residual[i].v.transpose();
+    const Eigen::Matrix<double, 3, kTangentWidth> dc = -J.partialPivLu().solve(dr);
+    TangentVector3 c;
+    for (int i = 0; i < 3; ++i) c[i] = TangentScalar(ev.control[i], dc.row(i).transpose());
+
+    const TangentThrustLoads th = TangentThrustAt(engines, mp.cg_B, c, true);
+    const TangentVector3 force_B = aero.force_B + th.force_B;
+    e.sensed_axial = force_B.x() / m;
+    set3(3, R_IB * force_B / m + g);
+    set4(kAttitudeIndex, TangentQuaternionRate(q, w, quaternion_gain_));
+    set3(kRateIndex, TangentSolveSpd(mp.inertia_B, base_moment + th.moment_B));
+    set4(kCommandQuaternionIndex, TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_));
+    const TangentVector3 n = lateral(force_B);
+    e.xdot[kIntegralIndex] = relief * n[gnc::kPitch] - gnc::kPseudoIntegralLeak * xi0;
+    e.xdot[kIntegralIndex + 1] = relief * n[gnc::kYaw] - gnc::kPseudoIntegralLeak * xi1;
+    for (int ci = 0; ci < 3; ++ci) {
+      if (Ke[ci].a != 0.0 && !error_limited) e.xdot[kAttitudeIntegralIndex + ci] = error[ci];
+    }
+    return e;
+  }
+
   AscentModes modes_;
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   double quaternion_gain_;
+  double epoch_angle_;
+  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
+  mutable TangentScalar stage1_ignition_;      // [s] time jet of stage I ignition
+  mutable bool integral_reset_ = false;        // the last OnEvent zeroed the attitude integral
   const gnc::AutopilotSchedule& autopilot_;
   std::vector<double> autopilot_breaks_;
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
@@ -355,9 +596,14 @@ class Flight6Dof final : public HybridSystem {
 
 }  // namespace
 
-FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindProfile* wind,
-                     const FlightOptions& options, bool keep_history,
-                     const gnc::AutopilotSchedule* autopilot) {
+namespace {
+
+// Fly6Dof, and with seeds (not null) its variational pass: samples gets one jet sample per
+// history sample while the pass follows the flight.
+FlightResult Fly(const mission::Mission& mission, const environment::WindProfile* wind,
+                 const FlightOptions& options, bool keep_history,
+                 const gnc::AutopilotSchedule* autopilot, const TangentSeeds* seeds,
+                 TangentFlightResult* tangent) {
   std::string why;
   if (!options.integrator.Validate(&why)) throw std::invalid_argument(why);
   if (options.use_cvodes && !options.cvodes.Validate(&why)) throw std::invalid_argument(why);
@@ -377,6 +623,20 @@ FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindPro
   double heating = 0.0;
   const auto specs = MissionEventSpecs(mission, &staging, &heating);
   flight.set_thresholds(staging, heating);
+  std::optional<TangentTracker> tracker;
+  if (seeds != nullptr) {
+    if (options.use_cvodes) {
+      throw std::invalid_argument(
+          "FlightOptions.use_cvodes: the variational pass follows the fixed-step integrators "
+          "only");
+    }
+    seeds->Validate(flight.modes().schedule().segments().size(), kStateSize);
+    flight.SetTangentSeeds(seeds->open_loop);
+    const double t0 = mission.event(EventId::kGoInertial).time;
+    tracker.emplace(options.integrator.tableau, flight, TangentScalar(t0),
+                    InitialJets(flight.InitialState(t0), seeds->initial_state));
+    tracker->StopAfter(seeds->stop_after);
+  }
 
   FlightResult result;
   auto observe = [&](double t, const Eigen::VectorXd& x) {
@@ -397,9 +657,33 @@ FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindPro
     result.max_quaternion_norm_error =
         std::max(result.max_quaternion_norm_error, std::abs(s.q_IB.norm() - 1.0));
     if (keep_history) result.history.push_back(s);
+    if (tracker && tracker->active()) {
+      tangent->samples.push_back(flight.TangentSampleAt(tracker->t(), tracker->x()));
+    }
   };
-  RunFlight(mission, options, flight, specs, observe, &result);
+  RunFlight(mission, options, flight, specs, observe, &result, tracker ? &*tracker : nullptr);
+  if (tracker) {
+    tangent->t_end = tracker->t();
+    tangent->x_end = tracker->x();
+  }
   return result;
+}
+
+}  // namespace
+
+FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindProfile* wind,
+                     const FlightOptions& options, bool keep_history,
+                     const gnc::AutopilotSchedule* autopilot) {
+  return Fly(mission, wind, options, keep_history, autopilot, nullptr, nullptr);
+}
+
+TangentFlightResult Fly6DofTangent(const mission::Mission& mission,
+                                   const environment::WindProfile* wind,
+                                   const FlightOptions& options, const TangentSeeds& seeds,
+                                   const gnc::AutopilotSchedule* autopilot) {
+  TangentFlightResult out;
+  out.flight = Fly(mission, wind, options, true, autopilot, &seeds, &out);
+  return out;
 }
 
 }  // namespace titan::sim

@@ -11,20 +11,13 @@
 #include <vector>
 
 #include "common/environment/wind_profile.h"
+#include "common/gnc/autopilot.h"
 #include "common/mission/mission.h"
 #include "common/sim/flight3dof.h"
 #include "common/sim/tangent.h"
+#include "common/sim/tangent_models.h"
 
 namespace titan::sim {
-
-//! A seed on a parameter of the stage 0 open-loop rate schedule (gnc::OpenLoopSchedule as built
-//! by mission::Stage0Steering::Schedule: segment 0 is the roll, k the k-th pitch-yaw segment).
-struct OpenLoopSeed {
-  std::size_t segment = 0;    //!< schedule segment
-  bool acceleration = false;  //!< wdot_k (true) or w_k (false)
-  int axis = 0;               //!< 0 roll, 1 pitch, 2 yaw
-  int direction = 0;          //!< jet direction in [0, kTangentWidth)
-};
 
 struct TangentSeeds {
   std::vector<OpenLoopSeed> open_loop;
@@ -54,6 +47,14 @@ struct TangentFlightResult {
   TangentScalar t_end;  //!< time jet where the pass ended (just after stop_after)
   TangentVector x_end;  //!< state jets there
 };
+
+//! The 6-DOF flight with its variational pass (the autopilot's algebraic loop differentiated
+//! through its converged solution: dc = -J^-1 d(residual), J the loop's own Newton matrix).
+//! autopilot null: designed along the flight as Fly6Dof does. Throws as Fly3DofTangent.
+TangentFlightResult Fly6DofTangent(const mission::Mission& mission,
+                                   const environment::WindProfile* wind,
+                                   const FlightOptions& options, const TangentSeeds& seeds,
+                                   const gnc::AutopilotSchedule* autopilot = nullptr);
 
 //! The 3-DOF flight with its variational pass. Throws std::invalid_argument for bad seeds or
 //! options (CVODES or ideal load relief are not differentiated) and std::logic_error if the

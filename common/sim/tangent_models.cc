@@ -26,6 +26,42 @@ TangentScalar Dot(const Eigen::Vector3d& a, const TangentVector3& b) {
 
 }  // namespace
 
+OpenLoopRateJets::OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule,
+                                   const std::vector<OpenLoopSeed>& seeds)
+    : schedule_(schedule) {
+  const auto& segments = schedule.segments();
+  rate_.resize(segments.size());
+  accel_.resize(segments.size());
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    rate_[k] = Constant(segments[k].rate_B);
+    accel_[k] = Constant(segments[k].accel_B);
+  }
+  for (const auto& seed : seeds) {
+    auto& jets = seed.acceleration ? accel_ : rate_;
+    jets.at(seed.segment)[seed.axis].v[seed.direction] = 1.0;
+  }
+}
+
+TangentVector3 OpenLoopRateJets::Rate(const TangentScalar& t, double phase_time) const {
+  TangentVector3 w = Constant(Eigen::Vector3d::Zero());
+  const auto& segments = schedule_.segments();
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    if (!(phase_time >= segments[k].t_start && phase_time < segments[k].t_end)) continue;
+    const TangentScalar since = t - segments[k].t_start;
+    for (int a = 0; a < 3; ++a) w[a] += rate_[k][a] + accel_[k][a] * since;
+  }
+  return w;
+}
+
+TangentVector InitialJets(const Eigen::VectorXd& x0, const Eigen::MatrixXd& dx0_ds) {
+  TangentVector x(x0.size());
+  for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    x[i] = TangentScalar(x0[i]);
+    if (dx0_ds.size() != 0) x[i].v = dx0_ds.row(i).transpose();
+  }
+  return x;
+}
+
 TangentMatrix3 TangentRotationMatrix(const TangentVector4& q) {
   const TangentScalar& e0 = q[0];
   const TangentVector3 ev(q[1], q[2], q[3]);

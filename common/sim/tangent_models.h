@@ -7,14 +7,44 @@
 // altitude derivatives from AtmosphereFit::DensityCurvature and WindProfile::Curvature.
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "common/environment/atmosphere_fit.h"
 #include "common/environment/wind_profile.h"
+#include "common/gnc/open_loop_steering.h"
 #include "common/sim/tangent.h"
 #include "common/vehicle/aerodynamics.h"
 #include "common/vehicle/liquid_engine.h"
 
 namespace titan::sim {
+
+//! A seed on a parameter of the stage 0 open-loop rate schedule (gnc::OpenLoopSchedule as built
+//! by mission::Stage0Steering::Schedule: segment 0 is the roll, k the k-th pitch-yaw segment).
+struct OpenLoopSeed {
+  std::size_t segment = 0;    //!< schedule segment
+  bool acceleration = false;  //!< wdot_k (true) or w_k (false)
+  int axis = 0;               //!< 0 roll, 1 pitch, 2 yaw
+  int direction = 0;          //!< jet direction in [0, kTangentWidth)
+};
+
+//! The open-loop schedule's commanded rate in jets: its rates and accelerations as constants
+//! plus the seeds.
+class OpenLoopRateJets {
+ public:
+  //! Seeds already checked (TangentSeeds::Validate).
+  OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule, const std::vector<OpenLoopSeed>& seeds);
+  //! gnc::OpenLoopSchedule::CommandedRate(t, phase_time) in jets [rad/s].
+  TangentVector3 Rate(const TangentScalar& t, double phase_time) const;
+
+ private:
+  const gnc::OpenLoopSchedule& schedule_;
+  std::vector<TangentVector3> rate_;   // [rad/s] jets of w_k
+  std::vector<TangentVector3> accel_;  // [rad/s^2] jets of wdot_k
+};
+
+//! Jets of an initial state: values x0, derivatives the rows of dx0_ds (x0.size() x
+//! kTangentWidth; empty: none).
+TangentVector InitialJets(const Eigen::VectorXd& x0, const Eigen::MatrixXd& dx0_ds);
 
 //! R(q) of math::RotationMatrix (the homogeneous quadratic form) in jets.
 TangentMatrix3 TangentRotationMatrix(const TangentVector4& q);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/sim/flight3dof.h"
+#include "common/sim/flight6dof.h"
 #include "tests/unit/sim/bundled_mission.h"
 
 namespace titan::sim {
@@ -82,8 +83,18 @@ Eigen::VectorXd Quantities(const FlightResult& f, double load_relief_start,
   return q;
 }
 
-TEST(TangentFlight3Dof, StageZeroPartialsAgreeWithCentralDifferencesOfTheDiscreteMap) {
-  const auto wind = Wind("calm");
+enum class Model { k3Dof, k6Dof };
+
+FlightResult FlyModel(Model model, const environment::WindProfile& wind, const FlightOptions& o) {
+  return model == Model::k3Dof ? Fly3Dof(Titan4(), &wind, o, true)
+                               : Fly6Dof(Titan4(), &wind, o, true, &testing_support::Autopilot());
+}
+
+// The stage 0 partials of the quantities above with respect to eight stage 0 controls, from
+// the variational pass, against central differences of the same flight.
+void CheckStageZeroPartials(Model model, const std::string& wind_name) {
+  const auto wind = Wind(wind_name);
+  const char* label = model == Model::k3Dof ? "3-DOF" : "6-DOF";
   const double lr0 = Titan4().event(mission::EventId::kLoadReliefStart).time;
   const double lr1 = Titan4().event(mission::EventId::kLoadReliefEnd).time;
   TangentSeeds seeds;
@@ -91,10 +102,13 @@ TEST(TangentFlight3Dof, StageZeroPartialsAgreeWithCentralDifferencesOfTheDiscret
     const Control& c = Controls()[k];
     seeds.open_loop.push_back({c.segment, c.acceleration, c.axis, static_cast<int>(k)});
   }
-  const TangentFlightResult t = Fly3DofTangent(Titan4(), &wind, FlightOptions{}, seeds);
+  const TangentFlightResult t =
+      model == Model::k3Dof
+          ? Fly3DofTangent(Titan4(), &wind, FlightOptions{}, seeds)
+          : Fly6DofTangent(Titan4(), &wind, FlightOptions{}, seeds, &testing_support::Autopilot());
   ASSERT_TRUE(t.flight.completed) << t.flight.message;
   // The jets' value side is the double flight.
-  const FlightResult plain = Fly3Dof(Titan4(), &wind, FlightOptions{}, true);
+  const FlightResult plain = FlyModel(model, wind, FlightOptions{});
   ASSERT_EQ(plain.history.size(), t.flight.history.size());
   const Eigen::VectorXd q0 = Quantities(plain, lr0, lr1);
   ASSERT_EQ(q0, Quantities(t.flight, lr0, lr1));
@@ -142,8 +156,8 @@ TEST(TangentFlight3Dof, StageZeroPartialsAgreeWithCentralDifferencesOfTheDiscret
     std::vector<Eigen::VectorXd> cds;
     for (double scale : {10.0, 1.0, 0.1}) {
       const double d = c.step * scale;
-      const auto up = Fly3Dof(Titan4(), &wind, Perturbed(c, d), true);
-      const auto down = Fly3Dof(Titan4(), &wind, Perturbed(c, -d), true);
+      const auto up = FlyModel(model, wind, Perturbed(c, d));
+      const auto down = FlyModel(model, wind, Perturbed(c, -d));
       cds.push_back((Quantities(up, lr0, lr1) - Quantities(down, lr0, lr1)) / (2 * d));
     }
     for (int j = 0; j < kQuantities; ++j) {
@@ -159,9 +173,9 @@ TEST(TangentFlight3Dof, StageZeroPartialsAgreeWithCentralDifferencesOfTheDiscret
       }
       const double spread = hi - lo;
       std::printf(
-          "[ measure ] d(%s)/d(%s): tangent %+.9e, central %+.9e, best relative %.1e, "
+          "[ measure ] %s d(%s)/d(%s): tangent %+.9e, central %+.9e, best relative %.1e, "
           "central spread %.1e\n",
-          kQuantityNames[j], c.name, nave, cds[1][j], best, spread);
+          label, kQuantityNames[j], c.name, nave, cds[1][j], best, spread);
       if (best < 1e-5) {
         ++by_relative;
         worst = std::max(worst, best);
@@ -172,10 +186,26 @@ TEST(TangentFlight3Dof, StageZeroPartialsAgreeWithCentralDifferencesOfTheDiscret
     }
   }
   std::printf(
-      "[ measure ] stage 0 partials, 3-DOF calm: %d agree to < 1e-5 relative (worst %.1e), "
+      "[ measure ] stage 0 partials, %s %s: %d agree to < 1e-5 relative (worst %.1e), "
       "%d within the central differences' own spread\n",
-      by_relative, worst, by_spread);
+      label, wind_name.c_str(), by_relative, worst, by_spread);
   EXPECT_GE(by_relative, static_cast<int>(Controls().size()) * kQuantities - 3);
+}
+
+TEST(TangentFlight, ThreeDofStageZeroPartialsAgreeWithCentralDifferences) {
+  CheckStageZeroPartials(Model::k3Dof, "calm");
+}
+
+TEST(TangentFlight, SixDofStageZeroPartialsAgreeWithCentralDifferences) {
+  CheckStageZeroPartials(Model::k6Dof, "calm");
+}
+
+TEST(TangentFlight, SixDofStageZeroPartialsAgreeInTheSevereWind) {
+  CheckStageZeroPartials(Model::k6Dof, "severe");
+}
+
+TEST(TangentFlight, ThreeDofStageZeroPartialsAgreeInTheSevereWind) {
+  CheckStageZeroPartials(Model::k3Dof, "severe");
 }
 
 }  // namespace

@@ -1,0 +1,41 @@
+#include "common/sim/tangent_flight.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace titan::sim {
+
+void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const {
+  std::vector<bool> used(kTangentWidth, false);
+  for (std::size_t i = 0; i < open_loop.size(); ++i) {
+    const OpenLoopSeed& s = open_loop[i];
+    const std::string who = "TangentSeeds.open_loop[" + std::to_string(i) + "]: ";
+    if (s.direction < 0 || s.direction >= kTangentWidth) {
+      throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
+                                  " is outside [0, " + std::to_string(kTangentWidth) + ")");
+    }
+    if (used[static_cast<std::size_t>(s.direction)]) {
+      throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
+                                  " is seeded twice");
+    }
+    used[static_cast<std::size_t>(s.direction)] = true;
+    if (s.axis < 0 || s.axis > 2) {
+      throw std::invalid_argument(who + "axis " + std::to_string(s.axis) + " is not 0, 1 or 2");
+    }
+    if (s.segment >= schedule_segments) {
+      throw std::invalid_argument(who + "segment " + std::to_string(s.segment) +
+                                  " is outside the schedule's " +
+                                  std::to_string(schedule_segments) + " segments");
+    }
+  }
+  if (initial_state.size() != 0 &&
+      (initial_state.rows() != state_size || initial_state.cols() != kTangentWidth)) {
+    throw std::invalid_argument(
+        "TangentSeeds.initial_state is " + std::to_string(initial_state.rows()) + " x " +
+        std::to_string(initial_state.cols()) + "; it must be " + std::to_string(state_size) +
+        " x " + std::to_string(kTangentWidth) + " (or empty)");
+  }
+}
+
+}  // namespace titan::sim

@@ -1,0 +1,211 @@
+#include "common/sim/tangent_vehicle.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/gnc/autopilot.h"
+
+namespace titan::sim {
+
+namespace {
+
+// p(x), p'(x) and p''(x) of a math::Polynomial (Horner's rule with two derivatives).
+struct PolynomialCurve {
+  double value = 0.0, slope = 0.0, curvature = 0.0;
+};
+PolynomialCurve Curve(const math::Polynomial& poly, double x) {
+  const double du_dx = 2.0 / (poly.x_max() - poly.x_min());
+  const double u = (2.0 * x - poly.x_min() - poly.x_max()) / (poly.x_max() - poly.x_min());
+  double p = 0.0, dp = 0.0, d2p = 0.0;
+  const auto& c = poly.coefficients();
+  for (std::size_t k = c.size(); k-- > 0;) {
+    d2p = d2p * u + 2.0 * dp;
+    dp = dp * u + p;
+    p = p * u + c[k];
+  }
+  return {p, dp * du_dx, d2p * du_dx * du_dx};
+}
+
+TangentMatrix3 ParallelAxis(const TangentVector3& d) {
+  TangentMatrix3 m = -(d * d.transpose());
+  const TangentScalar n = d.squaredNorm();
+  for (int i = 0; i < 3; ++i) m(i, i) += n;
+  return m;
+}
+
+TangentMatrix3 ParallelAxisDerivative(const TangentVector3& d, const TangentVector3& dd) {
+  TangentMatrix3 m = -(dd * d.transpose()) - d * dd.transpose();
+  const TangentScalar n = 2.0 * d.dot(dd);
+  for (int i = 0; i < 3; ++i) m(i, i) += n;
+  return m;
+}
+
+TangentVector3 Constant3(const Eigen::Vector3d& v) {
+  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
+}
+
+}  // namespace
+
+TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel& model,
+                                              const TangentScalar& mass) {
+  using vehicle::MassPropertyColumn;
+  const vehicle::PayloadCorrection& payload = model.payload_correction();
+  // Checks and the clamp as the double model.
+  (void)model.Evaluate(mass.a);
+  const TangentScalar table_mass = mass - payload.delta_mass;
+  const bool clamped = table_mass.a < model.mass_min() || table_mass.a > model.mass_max();
+  const double m_eval = std::clamp(table_mass.a, model.mass_min(), model.mass_max());
+  std::array<TangentScalar, vehicle::kMassPropertyColumnCount> v, d;
+  for (int k = 0; k < vehicle::kMassPropertyColumnCount; ++k) {
+    const PolynomialCurve e = Curve(model.fit(k), m_eval);
+    const auto uk = static_cast<std::size_t>(k);
+    if (clamped) {
+      v[uk] = TangentScalar(e.value);
+      d[uk] = TangentScalar(0.0);
+    } else {
+      v[uk] = TangentScalar(e.value, e.slope * table_mass.v);
+      d[uk] = TangentScalar(e.slope, e.curvature * table_mass.v);
+    }
+  }
+  using vehicle::kIxx;
+  using vehicle::kIxy;
+  using vehicle::kIxz;
+  using vehicle::kIyy;
+  using vehicle::kIyz;
+  using vehicle::kIzz;
+  using vehicle::kXcg;
+  using vehicle::kYcg;
+  using vehicle::kZcg;
+  const TangentVector3 c_t(v[kXcg], v[kYcg], v[kZcg]);
+  const TangentVector3 dc_t(d[kXcg], d[kYcg], d[kZcg]);
+  TangentMatrix3 i_t, di_t;
+  i_t << v[kIxx], v[kIxy], v[kIxz], v[kIxy], v[kIyy], v[kIyz], v[kIxz], v[kIyz], v[kIzz];
+  di_t << d[kIxx], d[kIxy], d[kIxz], d[kIxy], d[kIyy], d[kIyz], d[kIxz], d[kIyz], d[kIzz];
+  TangentMassProperties out;
+  const double dm = payload.delta_mass;
+  if (dm == 0.0) {
+    out.cg_B = c_t;
+    out.inertia_B = i_t;
+    out.d_inertia_d_mass = di_t;
+    return out;
+  }
+  const TangentVector3 r_p = Constant3(payload.cg_B);
+  const TangentVector3 c = (table_mass * c_t + dm * r_p) / mass;
+  const TangentVector3 dc = (c_t + table_mass * dc_t - c) / mass;
+  const TangentVector3 d1 = c_t - c;
+  const TangentVector3 d2 = r_p - c;
+  const Eigen::Vector3d k2 = payload.radii_of_gyration.cwiseProduct(payload.radii_of_gyration);
+  TangentMatrix3 own = TangentMatrix3::Constant(TangentScalar(0.0));
+  for (int i = 0; i < 3; ++i) own(i, i) = TangentScalar(dm * k2[i]);
+  out.cg_B = c;
+  out.inertia_B = i_t + table_mass * ParallelAxis(d1) + own + dm * ParallelAxis(d2);
+  out.d_inertia_d_mass = di_t + ParallelAxis(d1) +
+                         table_mass * ParallelAxisDerivative(d1, dc_t - dc) +
+                         dm * ParallelAxisDerivative(d2, -dc);
+  return out;
+}
+
+TangentAeroLoads TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
+                                    const TangentAirData& air, const TangentVector3& cg_B) {
+  const auto c = model.Evaluate(air.mach.a, air.alpha.a, air.beta.a);
+  const auto lift = [&](const vehicle::AeroValue& v) {
+    return TangentScalar(v.value,
+                         v.d_mach * air.mach.v + v.d_alpha * air.alpha.v + v.d_beta * air.beta.v);
+  };
+  const auto& ref = model.reference();
+  const TangentScalar qs = air.dynamic_pressure * ref.area;
+  TangentAeroLoads out;
+  out.force_B = TangentVector3(-qs * lift(c.axial), qs * lift(c.side), -qs * lift(c.normal));
+  const TangentScalar qsl = qs * ref.length;
+  const TangentVector3 moment_mrp(qsl * lift(c.roll), qsl * lift(c.pitch), qsl * lift(c.yaw));
+  out.moment_cg_B =
+      moment_mrp + (Constant3(ref.moment_reference_point_B) - cg_B).cross(out.force_B);
+  return out;
+}
+
+TangentEngineSet TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
+                                      const TangentScalar& srm_time, bool stage1, bool stage2,
+                                      const TangentScalar& p_ambient) {
+  TangentEngineSet out;
+  out.values = ActiveEngines(vehicle, srm, srm_time.a, stage1, stage2, p_ambient.a);
+  out.total_thrust = TangentScalar(0.0);
+  out.flow = TangentScalar(0.0);
+  int k = 0;
+  if (srm) {
+    const auto& motors = vehicle.srm();
+    for (int m = 0; m < motors.count(); ++m, ++k) {
+      const auto f =
+          LiftThrust(motors.MotorThrust(m, srm_time.a, p_ambient.a), srm_time, p_ambient);
+      out.thrust[static_cast<std::size_t>(k)] = f.thrust;
+      out.total_thrust += f.thrust;
+      out.flow += f.flow;
+    }
+  }
+  for (int s = 0; s < 2; ++s) {
+    if (!(s == 0 ? stage1 : stage2)) continue;
+    for (const auto& engine : vehicle.stage(s).engines) {
+      if (k == static_cast<int>(out.thrust.size())) break;
+      const auto f = LiftThrust(engine.Thrust(p_ambient.a), TangentScalar(0.0), p_ambient);
+      out.thrust[static_cast<std::size_t>(k++)] = f.thrust;
+      out.total_thrust += f.thrust;
+      out.flow += f.flow;
+    }
+  }
+  return out;
+}
+
+TangentThrustLoads TangentThrustAt(const TangentEngineSet& set, const TangentVector3& cg_B,
+                                   const TangentVector3& c, bool clamp) {
+  TangentThrustLoads out;
+  out.force_B = Constant3(Eigen::Vector3d::Zero());
+  out.moment_B = Constant3(Eigen::Vector3d::Zero());
+  for (int k = 0; k < set.values.count; ++k) {
+    const ActiveEngine& e = set.values.engine[static_cast<std::size_t>(k)];
+    TangentScalar pitch = c[gnc::kPitch] + e.roll_mix[0] * c[gnc::kRoll];
+    TangentScalar yaw = c[gnc::kYaw] + e.roll_mix[1] * c[gnc::kRoll];
+    if (clamp) {
+      const double lim = e.max_deflection;
+      if (pitch.a > lim) pitch = TangentScalar(lim);
+      if (pitch.a < -lim) pitch = TangentScalar(-lim);
+      if (yaw.a > lim) yaw = TangentScalar(lim);
+      if (yaw.a < -lim) yaw = TangentScalar(-lim);
+    }
+    using std::tan;
+    TangentVector3 u(TangentScalar(1.0), -tan(yaw), tan(pitch));
+    u /= sqrt(u.squaredNorm());
+    const TangentVector3 force = set.thrust[static_cast<std::size_t>(k)] * u;
+    out.force_B += force;
+    out.moment_B += (Constant3(e.point_B) - cg_B).cross(force);
+  }
+  if (set.values.roll_jet_torque > 0.0) {
+    TangentScalar u = c[gnc::kRoll] / kRollJetFullCommand;
+    if (clamp && u.a > 1.0) u = TangentScalar(1.0);
+    if (clamp && u.a < -1.0) u = TangentScalar(-1.0);
+    out.moment_B.x() += set.values.roll_jet_torque * u;
+  }
+  return out;
+}
+
+TangentVector3 TangentSolveSpd(const TangentMatrix3& A, const TangentVector3& b) {
+  Eigen::Matrix3d A0;
+  Eigen::Vector3d b0;
+  for (int i = 0; i < 3; ++i) {
+    b0[i] = b[i].a;
+    for (int j = 0; j < 3; ++j) A0(i, j) = A(i, j).a;
+  }
+  const auto llt = A0.llt();
+  const Eigen::Vector3d x0 = llt.solve(b0);
+  // Right-hand sides of the derivative: db - dA x0, one column per direction.
+  Eigen::Matrix<double, 3, kTangentWidth> rhs;
+  for (int i = 0; i < 3; ++i) {
+    TangentScalar::Vector r = b[i].v;
+    for (int j = 0; j < 3; ++j) r -= A(i, j).v * x0[j];
+    rhs.row(i) = r.transpose();
+  }
+  const Eigen::Matrix<double, 3, kTangentWidth> dx = llt.solve(rhs);
+  TangentVector3 x;
+  for (int i = 0; i < 3; ++i) x[i] = TangentScalar(x0[i], dx.row(i).transpose());
+  return x;
+}
+
+}  // namespace titan::sim
