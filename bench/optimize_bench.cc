@@ -5,13 +5,17 @@
 // threads.
 #include <benchmark/benchmark.h>
 
+#include <functional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "common/mission/mission.h"
 #include "common/mission/wind_file.h"
 #include "common/sim/autopilot_schedule_design.h"
 #include "common/targeting/classical_controls.h"
 #include "common/targeting/finite_differences.h"
+#include "common/targeting/nave_partials.h"
 #include "common/targeting/solver.h"
 #include "common/targeting/trajectory_problem.h"
 
@@ -59,6 +63,33 @@ void BM_JacobianCentral(benchmark::State& state) {
   state.counters["trajectories"] = evaluations;
 }
 BENCHMARK(BM_JacobianCentral)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The stage 0 block of the Jacobian (12 stage 0 controls, 4 stage 0 constraints) by the
+// variational pass: two passes of 8 directions, run one after the other (1) or on two threads
+// (2). Compare with BM_JacobianCentral, which computes every column (30 trajectories).
+void BM_NaveStageZero6Dof(benchmark::State& state) {
+  const Setup& s = Shared();
+  const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
+                                      &s.autopilot);
+  const Eigen::VectorXd x = problem.Seed();
+  tg::FiniteDifferenceOptions::ParallelFor parallel;
+  if (state.range(0) > 1) {
+    parallel = [](int count, const std::function<void(int)>& task) {
+      std::vector<std::thread> threads;
+      for (int k = 1; k < count; ++k) threads.emplace_back(task, k);
+      task(0);
+      for (auto& t : threads) t.join();
+    };
+  }
+  int passes = 0;
+  for (auto _ : state) {
+    const auto p = tg::StageZeroNavePartials(problem, x, parallel);
+    passes = p.passes;
+    benchmark::DoNotOptimize(p.jacobian.data());
+  }
+  state.counters["passes"] = passes;
+}
+BENCHMARK(BM_NaveStageZero6Dof)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Optimize6DofSevereCentral(benchmark::State& state) {
   const Setup& s = Shared();

@@ -57,6 +57,12 @@ class TrajectoryProblem final : public Problem {
   Eigen::VectorXd Seed() const;
   const TargetingSpec& spec() const { return spec_; }
   FlightModel model() const { return model_; }
+  const mission::Mission& mission() const { return mission_; }
+  const environment::WindProfile* wind() const { return wind_; }
+  //! The flights' options (without the controls).
+  const sim::FlightOptions& options() const { return options_; }
+  //! The autopilot schedule of the 6-DOF flights (null in 3-DOF).
+  const gnc::AutopilotSchedule* autopilot() const { return autopilot_; }
 
  private:
   const mission::Mission& mission_;
