@@ -37,6 +37,8 @@ constexpr const char* kUsage =
     "               from its own flights and fits, or from history files.\n"
     "  dossier      Rerun the validation: the report with Tables 2, 4, 5 and 6 beside the\n"
     "               paper's, and its figures, into --out DIR (--quick: short optimisations).\n"
+    "  partials     NAVE partials of the stage 0 constraints (the variational pass of the\n"
+    "               flight) beside central differences, with their agreement and cost.\n"
     "\n"
     "Run 'titan-top COMMAND --help' for a command's options.\n"
     "Exit codes: 0 success, 1 the job failed (a flight that did not reach orbit, an\n"
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
     if (command == "autopilot") return titan::client::RunAutopilot(argc, argv);
     if (command == "optimize") return titan::client::RunOptimize(argc, argv);
     if (command == "table6") return titan::client::RunTable6(argc, argv);
+    if (command == "partials") return titan::client::RunPartials(argc, argv);
     if (command == "plot") return titan::client::RunPlot(argc, argv, true);
     if (command == "dossier") return titan::client::RunDossier(argc, argv);
     std::cerr << "titan-top: unknown command '" << command << "'\n\n" << kUsage;

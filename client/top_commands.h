@@ -14,5 +14,7 @@ int RunOptimize(int argc, const char* const* argv);
 int RunTable6(int argc, const char* const* argv);
 //! dossier --out DIR: the validation report and its figures (client/dossier_command.cc).
 int RunDossier(int argc, const char* const* argv);
+//! partials: the stage 0 NAVE partials against central differences.
+int RunPartials(int argc, const char* const* argv);
 
 }  // namespace titan::client

@@ -80,6 +80,13 @@ set_tests_properties(titan_top_optimize_rejects_unknown_form PROPERTIES
 add_test(NAME titan_top_table6_short COMMAND titan-top table6 --max-iterations 2)
 set_tests_properties(titan_top_table6_short PROPERTIES
   PASS_REGULAR_EXPRESSION "Six-DOF simulation \\(three-DOF controls\\) +-?[0-9]+\\.[0-9] +2090\\.2 +-?[0-9]+\\.[0-9] +2088\\.7.*Six-DOF TOP, finite differencing partials +-?[0-9]+\\.[0-9] +2138\\.5.*the 3-DOF attitude turned into open-loop rates over 3 segments")
+# The stage 0 NAVE partials against central differences: every entry agrees (exit 0).
+add_test(NAME titan_top_partials_3dof COMMAND titan-top partials --model 3dof --json)
+set_tests_properties(titan_top_partials_3dof PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"disagree\": 0,")
+add_test(NAME titan_top_partials_rejects_bad_steps COMMAND titan-top partials --steps 0.5)
+set_tests_properties(titan_top_partials_rejects_bad_steps PROPERTIES
+  PASS_REGULAR_EXPRESSION "option --steps: '0.5' is not a relative step in \\(0, 0.1\\]")
 add_test(NAME titan_top_autopilot COMMAND titan-top autopilot)
 set_tests_properties(titan_top_autopilot PROPERTIES
   PASS_REGULAR_EXPRESSION "design points, 0 channel designs missed the spec")

@@ -189,4 +189,61 @@ NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen
   return out;
 }
 
+PartialCheck CheckNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
+                               const NavePartials& nave, const std::vector<double>& relative_steps,
+                               const FiniteDifferenceOptions& base) {
+  PartialCheck check;
+  check.relative_steps = relative_steps;
+  const Evaluation at_x = problem.Evaluate(x);
+  if (!at_x.ok) throw std::runtime_error("NAVE check: the flight at x failed: " + at_x.message);
+  std::vector<Eigen::MatrixXd> central;
+  for (double step : relative_steps) {
+    FiniteDifferenceOptions o = base;
+    o.scheme = FiniteDifferenceOptions::kCentral;
+    o.relative_step = step;
+    std::string why;
+    if (!o.Validate(&why)) throw std::invalid_argument("NAVE check: step: " + why);
+    const FiniteDifferenceResult r = FiniteDifferenceJacobian(problem, x, at_x, o);
+    if (!r.ok) throw std::runtime_error("NAVE check: central differences: " + r.message);
+    check.evaluations += r.evaluations;
+    central.push_back(r.d_constraints);
+  }
+  const auto& spec = problem.spec();
+  for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
+    for (std::size_t j = 0; j < spec.controls.size(); ++j) {
+      if (!nave.constraint_covered[i] || !nave.control_covered[j]) continue;
+      PartialCheckEntry e;
+      e.constraint = i;
+      e.control = j;
+      e.nave = nave.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      e.best_relative = std::numeric_limits<double>::infinity();
+      double lo = std::numeric_limits<double>::infinity();
+      double hi = -lo;
+      for (const auto& J : central) {
+        const double c = J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+        e.central.push_back(c);
+        const double abs_diff = std::abs(e.nave - c);
+        const double rel = abs_diff == 0.0 ? 0.0 : abs_diff / std::abs(c);
+        if (rel < e.best_relative) {
+          e.best_relative = rel;
+          e.best_absolute = abs_diff;
+        }
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+      }
+      e.spread = hi - lo;
+      if (e.best_relative < PartialCheck::kAgreement) {
+        e.agrees = true;
+        ++check.within_relative;
+        check.worst_relative = std::max(check.worst_relative, e.best_relative);
+      } else if (e.best_absolute < e.spread) {
+        e.agrees = true;
+        ++check.within_spread;
+      }
+      check.entries.push_back(std::move(e));
+    }
+  }
+  return check;
+}
+
 }  // namespace titan::targeting

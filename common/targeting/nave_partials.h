@@ -12,6 +12,7 @@
 // partials through closed-loop guidance.
 
 #include <Eigen/Dense>
+#include <cstddef>
 #include <vector>
 
 #include "common/targeting/finite_differences.h"
@@ -34,5 +35,37 @@ struct NavePartials {
 //! not complete stage 0.
 NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
                                    const FiniteDifferenceOptions::ParallelFor& parallel_for = {});
+
+//! One covered entry of a NAVE-against-central-differences check.
+struct PartialCheckEntry {
+  std::size_t constraint = 0;   //!< spec index
+  std::size_t control = 0;      //!< spec index
+  double nave = 0.0;            //!< NAVE partial (SI)
+  std::vector<double> central;  //!< central differences, one per step of the sweep (SI)
+  double best_relative = 0.0;   //!< min over the sweep of |nave - central| / |central|
+  double best_absolute = 0.0;   //!< |nave - central| at that step
+  double spread = 0.0;          //!< max - min of the central differences over the sweep
+  //! best_relative < kAgreement, or (the central differences noise-limited) best_absolute
+  //! within their spread
+  bool agrees = false;
+};
+
+struct PartialCheck {
+  static constexpr double kAgreement = 1e-5;  //!< relative agreement asked for
+  std::vector<double> relative_steps;         //!< the sweep (FiniteDifferenceOptions steps)
+  std::vector<PartialCheckEntry> entries;     //!< every covered entry
+  int within_relative = 0;                    //!< entries with best_relative < kAgreement
+  int within_spread = 0;                      //!< the others that agree within the spread
+  double worst_relative = 0.0;                //!< largest best_relative among within_relative
+  int evaluations = 0;                        //!< trajectories of the central differences
+};
+
+//! Checks `nave` (StageZeroNavePartials at x) against central differences of the same problem
+//! at each relative step (FiniteDifferenceOptions::relative_step, each in (0, 0.1]; `base`
+//! gives the threads and executor). Throws std::invalid_argument for a bad step and
+//! std::runtime_error if a difference evaluation fails.
+PartialCheck CheckNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
+                               const NavePartials& nave, const std::vector<double>& relative_steps,
+                               const FiniteDifferenceOptions& base = {});
 
 }  // namespace titan::targeting

@@ -35,46 +35,27 @@ void CheckAgainstCentralDifferences(FlightModel model, const std::string& wind_n
   EXPECT_EQ(nave.constraints, at_x.constraints);
   EXPECT_EQ(nave.passes, 2);  // 12 stage 0 controls, 8 per pass
 
-  std::vector<Eigen::MatrixXd> fd;
-  for (double step : {1e-1, 1e-2, 1e-3}) {
-    FiniteDifferenceOptions o;
-    o.scheme = FiniteDifferenceOptions::kCentral;
-    o.relative_step = step;
-    o.threads = 2;
-    const auto r = FiniteDifferenceJacobian(problem, x, at_x, o);
-    ASSERT_TRUE(r.ok) << r.message;
-    fd.push_back(r.d_constraints);
-  }
-  int covered = 0, by_relative = 0, by_spread = 0;
-  double worst = 0.0;
   for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
     for (std::size_t j = 0; j < spec.controls.size(); ++j) {
       const double v = nave.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      const bool expected = nave.constraint_covered[i] && nave.control_covered[j];
-      EXPECT_EQ(std::isnan(v), !expected)
+      EXPECT_EQ(std::isnan(v), !(nave.constraint_covered[i] && nave.control_covered[j]))
           << spec.constraints[i].name << " / " << spec.controls[j].name;
-      if (!expected) continue;
-      ++covered;
-      double best = 1e300, best_abs = 0.0, lo = 1e300, hi = -1e300;
-      for (const auto& J : fd) {
-        const double c = J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-        const double rel = c == v ? 0.0 : std::abs(v - c) / std::abs(c);
-        if (rel < best) best = rel, best_abs = std::abs(v - c);
-        lo = std::min(lo, c);
-        hi = std::max(hi, c);
-      }
-      if (best < 1e-5) {
-        ++by_relative;
-        worst = std::max(worst, best);
-      } else {
-        ++by_spread;
-        std::printf("[ measure ]   by spread: %s / %s: NAVE %.9e, central %.9e (spread %.1e)\n",
-                    spec.constraints[i].name.c_str(), spec.controls[j].name.c_str(), v,
-                    fd[1](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)), hi - lo);
-        EXPECT_LT(best_abs, hi - lo)
-            << spec.constraints[i].name << " / " << spec.controls[j].name << ": NAVE " << v
-            << ", central " << fd[1](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      }
+    }
+  }
+  FiniteDifferenceOptions threads;
+  threads.threads = 2;
+  const PartialCheck check = CheckNavePartials(problem, x, nave, {1e-1, 1e-2, 1e-3}, threads);
+  const int covered = static_cast<int>(check.entries.size());
+  const int by_relative = check.within_relative, by_spread = check.within_spread;
+  const double worst = check.worst_relative;
+  for (const auto& e : check.entries) {
+    EXPECT_TRUE(e.agrees) << spec.constraints[e.constraint].name << " / "
+                          << spec.controls[e.control].name << ": NAVE " << e.nave << ", central "
+                          << e.central[1];
+    if (e.best_relative >= PartialCheck::kAgreement) {
+      std::printf("[ measure ]   by spread: %s / %s: NAVE %.9e, central %.9e (spread %.1e)\n",
+                  spec.constraints[e.constraint].name.c_str(),
+                  spec.controls[e.control].name.c_str(), e.nave, e.central[1], e.spread);
     }
   }
   std::printf(

@@ -1,0 +1,170 @@
+// titan-top partials: the NAVE partials of the mission's stage 0 constraints with respect to
+// its stage 0 controls (the variational pass of the flight), beside central differences of the
+// same problem at a sweep of steps, with their agreement and the cost of each.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "client/flight_report.h"
+#include "client/top_commands.h"
+#include "common/targeting/nave_partials.h"
+#include "common/targeting/trajectory_problem.h"
+#include "common/util/command_line.h"
+#include "common/util/json.h"
+
+namespace titan::client {
+
+namespace {
+
+double Since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<double> ParseSteps(const std::string& text) {
+  std::vector<double> steps;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !(v > 0.0 && v <= 0.1)) {
+      throw std::invalid_argument("option --steps: '" + item +
+                                  "' is not a relative step in (0, 0.1]");
+    }
+    steps.push_back(v);
+  }
+  if (steps.empty()) throw std::invalid_argument("option --steps: no step given");
+  return steps;
+}
+
+}  // namespace
+
+int RunPartials(int argc, const char* const* argv) {
+  std::vector<util::OptionSpec> specs = FlightInputOptions();
+  const std::vector<util::OptionSpec> own = {
+      {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
+      {"steps", true,
+       "relative steps of the central differences, comma separated (default: 0.1,0.01,0.001)",
+       "LIST"},
+      {"threads", true, "threads for the passes and the differences (default: 2)", "N"},
+      {"json", false, "print one JSON object instead of the table", ""},
+      {"help", false, "show this help", ""}};
+  specs.insert(specs.end(), own.begin(), own.end());
+  const util::CommandLine cl(argc, argv, 2, specs);
+  if (cl.Has("help")) {
+    std::cout << "Usage: titan-top partials [OPTIONS]\n\n"
+                 "NAVE partials of the stage 0 constraints (max q, q-alpha, q-beta, alpha at SRM\n"
+                 "separation) with respect to the stage 0 controls, from the variational pass of\n"
+                 "the flight at the mission's controls, beside central differences. Exit 1 if an\n"
+                 "entry disagrees.\n\n"
+              << cl.OptionsHelp();
+    return 0;
+  }
+  if (!cl.positional().empty()) {
+    throw std::invalid_argument("unexpected argument '" + cl.positional().front() + "'");
+  }
+  const std::string model_name = cl.GetString("model", "6dof");
+  if (model_name != "3dof" && model_name != "6dof") {
+    throw std::invalid_argument("option --model: '" + model_name + "' is not 6dof or 3dof");
+  }
+  const int threads = static_cast<int>(cl.GetDouble("threads", 2));
+  if (threads < 1 || threads > 64) {
+    throw std::invalid_argument("option --threads: must be in 1..64");
+  }
+  const std::vector<double> steps = ParseSteps(cl.GetString("steps", "0.1,0.01,0.001"));
+  const FlightInputs inputs = LoadFlightInputs(cl, TITAN_DATA_DIR);
+  const auto spec = targeting::LoadTargetingSpec(inputs.mission);
+  const targeting::TrajectoryProblem problem(
+      inputs.mission, spec, &inputs.wind,
+      model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof);
+  const Eigen::VectorXd x = problem.Seed();
+
+  targeting::FiniteDifferenceOptions base;
+  base.threads = threads;
+  targeting::FiniteDifferenceOptions::ParallelFor parallel;
+  if (threads > 1) {
+    parallel = [](int count, const std::function<void(int)>& task) {
+      std::vector<std::thread> pool;
+      for (int k = 1; k < count; ++k) pool.emplace_back(task, k);
+      task(0);
+      for (auto& t : pool) t.join();
+    };
+  }
+  auto start = std::chrono::steady_clock::now();
+  const targeting::NavePartials nave = targeting::StageZeroNavePartials(problem, x, parallel);
+  const double nave_s = Since(start);
+  start = std::chrono::steady_clock::now();
+  const targeting::PartialCheck check = targeting::CheckNavePartials(problem, x, nave, steps, base);
+  const double central_s = Since(start);
+  const int disagree =
+      static_cast<int>(check.entries.size()) - check.within_relative - check.within_spread;
+
+  if (cl.Has("json")) {
+    util::Json j = util::Json::Object();
+    j["model"] = model_name;
+    j["wind"] = inputs.wind_file;
+    j["nave_passes"] = nave.passes;
+    j["nave_s"] = nave_s;
+    j["central_trajectories"] = check.evaluations;
+    j["central_s"] = central_s;
+    util::Json s = util::Json::Array();
+    for (double v : steps) s.push_back(v);
+    j["relative_steps"] = std::move(s);
+    j["entries"] = static_cast<double>(check.entries.size());
+    j["within_relative"] = check.within_relative;
+    j["within_spread"] = check.within_spread;
+    j["disagree"] = disagree;
+    j["worst_relative"] = check.worst_relative;
+    util::Json rows = util::Json::Array();
+    for (const auto& e : check.entries) {
+      util::Json r = util::Json::Object();
+      r["constraint"] = spec.constraints[e.constraint].name;
+      r["control"] = spec.controls[e.control].name;
+      r["nave"] = e.nave;
+      util::Json c = util::Json::Array();
+      for (double v : e.central) c.push_back(v);
+      r["central"] = std::move(c);
+      r["best_relative"] = NumberOrNull(e.best_relative);
+      r["spread"] = e.spread;
+      r["agrees"] = e.agrees;
+      rows.push_back(std::move(r));
+    }
+    j["rows"] = std::move(rows);
+    std::cout << j.Dump() << "\n";
+  } else {
+    std::printf("Mission %s, wind %s, %s: stage 0 NAVE partials against central differences\n",
+                inputs.mission.name().c_str(), inputs.wind_file.c_str(), model_name.c_str());
+    std::printf("(SI units: Pa, Pa rad, rad per rad/s or rad/s^2)\n\n");
+    std::printf("%-24s %-22s %16s %16s %10s %10s\n", "constraint", "control", "NAVE", "central",
+                "best rel", "spread");
+    for (const auto& e : check.entries) {
+      std::printf("%-24s %-22s %+16.9e %+16.9e %10.1e %10.1e%s\n",
+                  spec.constraints[e.constraint].name.c_str(),
+                  spec.controls[e.control].name.c_str(), e.nave, e.central[e.central.size() / 2],
+                  e.best_relative, e.spread, e.agrees ? "" : "  DISAGREES");
+    }
+    std::printf(
+        "\n%zu entries: %d within %.0e relative of central differences (worst %.1e), %d within "
+        "the differences' spread over the steps, %d disagree\n",
+        check.entries.size(), check.within_relative, targeting::PartialCheck::kAgreement,
+        check.worst_relative, check.within_spread, disagree);
+    std::printf("NAVE: %d passes in %.3f s; central differences: %d trajectories in %.3f s\n",
+                nave.passes, nave_s, check.evaluations, central_s);
+  }
+  return disagree == 0 ? 0 : 1;
+}
+
+}  // namespace titan::client
