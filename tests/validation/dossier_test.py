@@ -18,6 +18,7 @@ from figure_check import check_figure  # noqa: E402
 FIGURES = ["fig2-srm-thrust-fit", "fig4-wind-profile", "fig5-angle-of-attack",
            "fig6-body-pitch-rate", "loads-qalpha-qbeta", "convergence-history"]
 TABLES = ["## Table 2: curve-fit accuracy", "## Table 4: events", "## Table 5: conditions at POI",
+          "## NAVE partials against central differences",
           "## Table 6: optimisation performance"]
 
 top = os.path.abspath(sys.argv[1])
@@ -47,6 +48,13 @@ try:
         numbers = [l for l in rows[1:] if re.search(r"\| -?[0-9]+(\.[0-9]+)?(E[-+][0-9]+)? ", l)]
         if len(rows) < 2 or not numbers:
             problems.append("report: section '%s' has no table rows with figures" % heading)
+    nave = re.findall(r"^\| (6-DOF|3-DOF) \| (calm|severe) \| ([0-9]+) \| ([0-9]+) \| [^|]+ \| ([0-9]+) \| ([0-9]+) \|",
+                      text, re.M)
+    if len(nave) != 3:
+        problems.append("report: the NAVE section does not have its three rows")
+    for row in nave:
+        if int(row[2]) == 0 or row[5] != "0":
+            problems.append("report: NAVE partials, %s %s: %s entries, %s disagree" % (row[0], row[1], row[2], row[5]))
     if "Six-DOF TOP, NAVE partials | not yet available" not in text:
         problems.append("report: Table 6 does not say NAVE partials are not yet available")
     if "## Figures" not in text:

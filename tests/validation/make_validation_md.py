@@ -310,7 +310,8 @@ L = ["# Validation and calibration against the paper", "",
      "Written by `titan-top dossier` (through `tests/validation/make_validation_md.py`) from `titan-top simulate --json`",
      "(calm wind at 0.5 s and 0.04 s, and the bundled severe wind). The calibration is made on the",
      "3-DOF flight (issue of the mission data); the 6-DOF flight (the default) flies the same",
-     "controls. Table 6 below runs the optimiser; the NAVE partials are not yet available.", ""]
+     "controls. Table 6 below runs the optimiser; the NAVE partials cover stage 0 so far (their",
+     "section below), so Table 6 has no NAVE row yet.", ""]
 if args.quick:
     L += ["**Quick run** (`--quick`): Table 6 with at most %d iterations per optimisation, so its"
           % max_iterations,
@@ -365,6 +366,47 @@ L += ["", "## Table 5: conditions at POI (upper-stage separation)", "",
       ]
 table6_lines, table6_rows = table6_section(table6, c6["margin_lb"] - c["margin_lb"])
 L += table6_lines
+
+
+def partials(model, wind):
+    run = subprocess.run([top, "partials", "--json", "--model", model, "--wind", wind],
+                         capture_output=True, text=True)
+    if run.returncode not in (0, 1):
+        sys.exit("titan-top partials failed: " + run.stderr)
+    return json.loads(run.stdout)
+
+
+nave_runs = [("6-DOF", "calm", partials("6dof", "data/winds/calm.csv")),
+             ("6-DOF", "severe", partials("6dof", "data/winds/severe.csv")),
+             ("3-DOF", "calm", partials("3dof", "data/winds/calm.csv"))]
+L += ["", "## NAVE partials against central differences (check)", "",
+      "`titan-top partials`: the variational pass (forward-mode jets through the same RKL3 stages,",
+      "the exact derivative of the discrete map, event times through their implicit derivative)",
+      "so far covers stage 0: the partials of max q, the q-alpha and q-beta aggregates and alpha at",
+      "SRM separation with respect to the 12 stage 0 rate controls, at the mission's controls. Each",
+      "entry is compared with central differences of the same problem at relative steps 0.1, 0.01",
+      "and 0.001 of the control's scale; it agrees when its best relative difference is below 1e-5,",
+      "or, where the differences are noise-limited (tiny cross partials), when it lies within their",
+      "spread over the steps. The POI rows, the objective and the aim-point controls need the",
+      "partials through closed-loop guidance and are not yet available.", "",
+      "| flight | wind | entries | within 1e-5 relative | worst relative | within the spread | disagree | NAVE (2 passes), s | central differences (trajectories), s |",
+      "|---|---|---|---|---|---|---|---|---|"]
+for label, wind, p in nave_runs:
+    L.append("| %s | %s | %d | %d | %.1e | %d | %d | %.3f | %.3f (%d) |" % (
+        label, wind, p["entries"], p["within_relative"], p["worst_relative"], p["within_spread"],
+        p["disagree"], p["nave_s"], p["central_s"], p["central_trajectories"]))
+spread_rows = [(label, wind, r) for label, wind, p in nave_runs for r in p["rows"]
+               if r["best_relative"] is None or r["best_relative"] >= 1e-5]
+if spread_rows:
+    L += ["", "The entries that agree only within the spread of the central differences:", "",
+          "| flight | wind | constraint | control | NAVE | central (0.1, 0.01, 0.001) | agrees |",
+          "|---|---|---|---|---|---|---|"]
+    for label, wind, r in spread_rows:
+        L.append("| %s | %s | %s | %s | %.6g | %s | %s |" % (
+            label, wind, r["constraint"], r["control"], r["nave"],
+            ", ".join("%.6g" % v for v in r["central"]), "yes" if r["agrees"] else "**no**"))
+L += ["", "Timings are wall-clock on the machine that wrote this file (2 threads); the benchmark",
+      "figures are in docs/benchmarks.md."]
 L += [
       "", "## 6-DOF minus 3-DOF (same controls, calm)", "",
       "| quantity | 6-DOF | 3-DOF | difference |", "|---|---|---|---|",
