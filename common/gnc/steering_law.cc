@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/math/jet.h"
 #include "common/util/messages.h"
 
 namespace titan::gnc {
@@ -53,45 +54,248 @@ constexpr GaussLegendreRule kGaussLegendreRule = {
      0x1.230348f34a539p-3, 0x1.0db2c5db26dfap-3, 0x1.e41ff31573b41p-4, 0x1.a1817a317a824p-4,
      0x1.5519fe196e249p-4, 0x1.00b467df7e473p-4, 0x1.4c9b5ea53b68fp-5, 0x1.209680274e8d9p-6}};
 
+template <typename S>
+using Vec3 = Eigen::Matrix<S, 3, 1>;
+
+// The value of a double or a jet, for the branch decisions of the templated solve.
+inline double Val(double x) { return x; }
+template <int N>
+double Val(const math::Jet<N>& x) {
+  return x.a;
+}
+
+template <typename S>
+S Min(const S& a, const S& b) {  // std::min's choice, by value
+  return Val(b) < Val(a) ? b : a;
+}
+
+template <typename S>
+bool Finite3(const Vec3<S>& v) {
+  return std::isfinite(Val(v.x())) && std::isfinite(Val(v.y())) && std::isfinite(Val(v.z()));
+}
+
+template <typename S>
+S Norm(const Vec3<S>& v) {
+  using std::sqrt;
+  return sqrt(v.squaredNorm());
+}
+
 // Unit direction of the law at s seconds after the current time, where t_ref is K seconds after
 // it.
-Eigen::Vector3d LawDirection(const Eigen::Vector3d& lambda, const Eigen::Vector3d& lambda_dot,
-                             double k, double s) {
-  const Eigen::Vector3d u = lambda + lambda_dot * (s - k);
-  return u / u.norm();
+template <typename S>
+Vec3<S> LawDirection(const Vec3<S>& lambda, const Vec3<S>& lambda_dot, const S& k, const S& s) {
+  const Vec3<S> u = lambda + lambda_dot * (s - k);
+  return u / Norm(u);
 }
 
 // Exact thrust integrals of the normalised law over [0, T]: velocity int a u ds and
 // displacement int (T - s) a u ds.
-void ExactThrustIntegrals(const GaussLegendreRule& rule, double ve, double tau, double t_go,
-                          const Eigen::Vector3d& lambda, const Eigen::Vector3d& lambda_dot,
-                          double k, Eigen::Vector3d& v_thrust, Eigen::Vector3d& r_thrust) {
+template <typename S>
+void ExactThrustIntegrals(const GaussLegendreRule& rule, double ve, const S& tau, const S& t_go,
+                          const Vec3<S>& lambda, const Vec3<S>& lambda_dot, const S& k,
+                          Vec3<S>& v_thrust, Vec3<S>& r_thrust) {
   v_thrust.setZero();
   r_thrust.setZero();
-  const double half = 0.5 * t_go;
+  const S half = 0.5 * t_go;
   for (int i = 0; i < kQuadraturePoints; ++i) {
-    const double s = half * (1.0 + rule.x[static_cast<std::size_t>(i)]);
-    const double weight = half * rule.w[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d a = (ve / (tau - s)) * LawDirection(lambda, lambda_dot, k, s);
+    const S s = half * (1.0 + rule.x[static_cast<std::size_t>(i)]);
+    const S weight = half * rule.w[static_cast<std::size_t>(i)];
+    const Vec3<S> a = (ve / (tau - s)) * LawDirection(lambda, lambda_dot, k, s);
     v_thrust += weight * a;
     r_thrust += (weight * (t_go - s)) * a;
   }
 }
 
-Eigen::Vector3d PointMassGravity(const Eigen::Vector3d& r, double mu) {
-  const double rn = r.norm();
+template <typename S>
+Vec3<S> PointMassGravity(const Vec3<S>& r, double mu) {
+  const S rn = Norm(r);
   return (-mu / (rn * rn * rn)) * r;
 }
 
-SteeringSolution Unsolved(const SteeringParameters& previous, SolveStatus status, int iterations,
-                          const Eigen::Vector3d& p_f, const Eigen::Vector3d& v_f) {
-  SteeringSolution solution;
-  solution.parameters = previous;
-  solution.status = status;
-  solution.iterations = iterations;
-  solution.predicted_p_I = p_f;
-  solution.predicted_v_I = v_f;
-  return solution;
+// ComputeThrustIntegrals without its checks (the solve checks 0 < t_go < tau first).
+template <typename S>
+struct ThrustIntegralsOf {
+  S l, j, s, q;
+};
+template <typename S>
+ThrustIntegralsOf<S> Integrals(double exhaust_velocity, const S& tau, const S& t_go) {
+  using std::log1p;
+  ThrustIntegralsOf<S> integrals;
+  integrals.l = -exhaust_velocity * log1p(-t_go / tau);
+  integrals.j = tau * integrals.l - exhaust_velocity * t_go;
+  integrals.s = t_go * integrals.l - integrals.j;
+  integrals.q = tau * integrals.s - 0.5 * exhaust_velocity * t_go * t_go;
+  return integrals;
+}
+
+// The aim of the templated solve: radius, radius rate and (for a speed aim) speed in S.
+template <typename S>
+struct AimOf {
+  S radius, radius_rate, speed;
+  Eigen::Vector3d n;  // orbit normal
+};
+
+// The outcome of the templated solve (the parameters when converged).
+template <typename S>
+struct SolveOutcome {
+  SolveStatus status = SolveStatus::kNoSolution;
+  int iterations = 0;
+  Vec3<S> lambda, lambda_dot, r_f, v_f;
+  S k, t_go;  // t_ref - t [s]; time to go [s]
+};
+
+template <typename S>
+SolveOutcome<S> Stop(SolveStatus status, int iterations, const Vec3<S>& r_f, const Vec3<S>& v_f) {
+  SolveOutcome<S> out;
+  out.status = status;
+  out.iterations = iterations;
+  out.r_f = r_f;
+  out.v_f = v_f;
+  return out;
+}
+
+// The solve of SolveSteering (see there) on scalar S: double, or jets for its derivatives. Every
+// branch is decided on values, so jets iterate exactly as doubles do and their derivatives are
+// those of the iteration as executed.
+template <typename S>
+SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>& v0, double ve,
+                          const S& tau, const S& t_available, double mu, bool speed_aim,
+                          const SteeringSolverOptions& options) {
+  using std::abs;
+  using std::expm1;
+  using std::sqrt;
+  const GaussLegendreRule& rule = kGaussLegendreRule;
+  const Eigen::Vector3d& n = aim.n;
+  const Vec3<S> g0 = PointMassGravity(r0, mu);
+  const S horizontal_speed = speed_aim ? S(sqrt(aim.speed * aim.speed - aim.radius_rate * aim.radius_rate)) : S(0.0);
+
+  // Cold start from the state alone: the cutoff position is first taken at the aim radius above
+  // the current position projected into the target plane, no bias.
+  Vec3<S> r_in_plane = r0 - r0.dot(n.cast<S>()) * n.cast<S>();
+  if (!(Val(Norm(r_in_plane)) > 0.0)) return Stop(SolveStatus::kNoSolution, 0, r0, v0);
+  Vec3<S> r_f = aim.radius * (r_in_plane / Norm(r_in_plane));
+  Vec3<S> v_f = v0;
+  Vec3<S> v_bias = Vec3<S>::Zero();
+  Vec3<S> r_bias = Vec3<S>::Zero();
+  Vec3<S> v_go = Vec3<S>::Zero();
+  if (speed_aim) {
+    const Vec3<S> rhat = r_f / Norm(r_f);
+    const Vec3<S> dhat = n.cast<S>().cross(rhat);
+    v_go = horizontal_speed * dhat + aim.radius_rate * rhat - v0;
+  }
+
+  bool propellant_limited = false;  // the last iterate needed more burn than available
+  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    // Time to go: the burn to depletion is fixed; a speed aim burns for the ideal velocity gain
+    // (here from the previous iterate, limited to the burn available; checked again below).
+    S t_go = t_available;
+    if (speed_aim) {
+      t_go = Min(S(-tau * expm1(-Norm(v_go) / ve)), t_available);
+      if (!(Val(t_go) > 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
+      if (!(Val(t_go) < Val(tau))) {
+        return Stop(SolveStatus::kInsufficientPropellant, iteration, r_f, v_f);
+      }
+    }
+    ThrustIntegralsOf<S> ti = Integrals(ve, tau, t_go);
+
+    // Gravity varying linearly in time from the current to the predicted cutoff position.
+    const Vec3<S> g_f = PointMassGravity(r_f, mu);
+    Vec3<S> v_grav = (0.5 * t_go) * (g0 + g_f);
+    Vec3<S> r_grav = (t_go * t_go) * (g0 / 3.0 + g_f / 6.0);
+
+    // Aim geometry at the predicted cutoff point: radial and downrange directions in the plane.
+    r_in_plane = r_f - r_f.dot(n.cast<S>()) * n.cast<S>();
+    if (!(Val(Norm(r_in_plane)) > 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
+    const Vec3<S> rhat = r_in_plane / Norm(r_in_plane);
+    const Vec3<S> dhat = n.cast<S>().cross(rhat);
+
+    // Velocity to be gained (with the bias of the previous iteration).
+    if (speed_aim) {
+      v_go = horizontal_speed * dhat + aim.radius_rate * rhat - v0 - v_grav + v_bias;
+    } else {
+      // Downrange speed w free: |a + w dhat| = L.
+      const Vec3<S> a = aim.radius_rate * rhat - v0 - v_grav + v_bias;
+      const S ad = a.dot(dhat);
+      const S discriminant = ad * ad - a.squaredNorm() + ti.l * ti.l;
+      if (!(Val(discriminant) >= 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
+      v_go = a + (-ad + sqrt(discriminant)) * dhat;
+    }
+    const S v_go_norm = Norm(v_go);
+    if (!(Val(v_go_norm) > 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
+    if (speed_aim) {
+      // The burn the velocity to be gained asks for. The early iterates (from the cold start's
+      // cutoff point above the current position) overestimate it, so a burn longer than the
+      // one available is clamped to it and the iteration goes on: only a solve that still
+      // needs more at its end is short of propellant (below).
+      const S t_needed = -tau * expm1(-v_go_norm / ve);
+      if (!(Val(t_needed) < Val(tau))) {
+        return Stop(SolveStatus::kInsufficientPropellant, iteration, r_f, v_f);
+      }
+      propellant_limited = Val(t_needed) > Val(t_available);
+      t_go = Min(t_needed, t_available);
+      ti = Integrals(ve, tau, t_go);
+      r_grav = (t_go * t_go) * (g0 / 3.0 + g_f / 6.0);
+      v_grav = (0.5 * t_go) * (g0 + g_f);
+    }
+    const Vec3<S> lambda = v_go / v_go_norm;
+    const S k = ti.j / ti.l;
+
+    // Position to be gained: radial and out-of-plane parts from the aim, downrange part free
+    // and chosen so that lambda . r_go = S (lambda_dot perpendicular to lambda).
+    Vec3<S> r_go = aim.radius * rhat - r0 - v0 * t_go - r_grav + r_bias;
+    const S lambda_downrange = lambda.dot(dhat);
+    if (!(Val(lambda_downrange) > kMinDownrangeCosine)) {
+      return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
+    }
+    r_go -= r_go.dot(dhat) * dhat;
+    r_go += ((ti.s - lambda.dot(r_go)) / lambda_downrange) * dhat;
+    const S denominator = ti.q - ti.s * k;
+    const Vec3<S> lambda_dot = (r_go - ti.s * lambda) / denominator;
+    if (!Finite3(lambda_dot)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
+
+    // Exact contribution of the normalised law; the bias corrects the linearised one.
+    Vec3<S> v_thrust;
+    Vec3<S> r_thrust;
+    ExactThrustIntegrals(rule, ve, tau, t_go, lambda, lambda_dot, k, v_thrust, r_thrust);
+    v_bias = ti.l * lambda - v_thrust;
+    r_bias = r_go - r_thrust;
+
+    // Predicted cutoff state and its miss.
+    const Vec3<S> r_f_new = r0 + v0 * t_go + r_grav + r_thrust;
+    const Vec3<S> v_f_new = v0 + v_grav + v_thrust;
+    const double position_change = Val(Norm(Vec3<S>(r_f_new - r_f)));
+    const double velocity_change = Val(Norm(Vec3<S>(v_f_new - v_f)));
+    r_f = r_f_new;
+    v_f = v_f_new;
+    if (!Finite3(r_f) || !Finite3(v_f)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
+    const S radius_f = Norm(r_f);
+    const double radius_miss = Val(radius_f - aim.radius);
+    const double radius_rate_miss = Val(r_f.dot(v_f) / radius_f - aim.radius_rate);
+    const double speed_miss = speed_aim ? Val(Norm(v_f) - aim.speed) : 0.0;
+    const double plane_position_miss = Val(r_f.dot(n.cast<S>()));
+    const double plane_velocity_miss = Val(v_f.dot(n.cast<S>()));
+    const bool converged = position_change <= options.position_tolerance &&
+                           velocity_change <= options.velocity_tolerance &&
+                           std::abs(radius_miss) <= options.position_tolerance &&
+                           std::abs(plane_position_miss) <= options.position_tolerance &&
+                           std::abs(radius_rate_miss) <= options.velocity_tolerance &&
+                           std::abs(speed_miss) <= options.velocity_tolerance &&
+                           std::abs(plane_velocity_miss) <= options.velocity_tolerance;
+    if (converged) {
+      SolveOutcome<S> out;
+      out.status = SolveStatus::kConverged;
+      out.iterations = iteration;
+      out.lambda = lambda;
+      out.lambda_dot = lambda_dot;
+      out.k = k;
+      out.t_go = t_go;
+      out.r_f = r_f;
+      out.v_f = v_f;
+      return out;
+    }
+  }
+  return Stop(propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
+              options.max_iterations, r_f, v_f);
 }
 
 }  // namespace
@@ -227,163 +431,28 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
                                const SteeringSolverOptions& options) {
   ValidateSteeringInputs("SolveSteering", aim, t, p_I, v_I, performance, mu, previous,
                          burn_to_depletion, burnout_time, options);
-  const GaussLegendreRule& rule = kGaussLegendreRule;
-  const double ve = performance.ExhaustVelocity();
   const double tau = performance.mass / performance.mass_flow;
-  const double t_available = burnout_time - t;  // may be +infinity for a speed aim
-  const Eigen::Vector3d& n = aim.orbit_normal_I;
-  const Eigen::Vector3d& r0 = p_I;
-  const Eigen::Vector3d& v0 = v_I;
-  const Eigen::Vector3d g0 = PointMassGravity(r0, mu);
-  const bool speed_aim = !burn_to_depletion;
-  const double horizontal_speed =
-      speed_aim ? std::sqrt(aim.speed * aim.speed - aim.radius_rate * aim.radius_rate) : 0.0;
-
-  // Cold start from the state alone: the cutoff position is first taken at the aim radius above
-  // the current position projected into the target plane, no bias.
-  Eigen::Vector3d r_in_plane = r0 - r0.dot(n) * n;
-  if (!(r_in_plane.norm() > 0.0)) {
-    return Unsolved(previous, SolveStatus::kNoSolution, 0, r0, v0);
+  const AimOf<double> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
+  // t_available may be +infinity for a speed aim.
+  const SolveOutcome<double> r =
+      SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
+                !burn_to_depletion, options);
+  SteeringSolution solution;
+  solution.status = r.status;
+  solution.iterations = r.iterations;
+  solution.predicted_p_I = r.r_f;
+  solution.predicted_v_I = r.v_f;
+  if (r.status != SolveStatus::kConverged) {
+    solution.parameters = previous;
+    return solution;
   }
-  Eigen::Vector3d r_f = aim.radius * r_in_plane.normalized();
-  Eigen::Vector3d v_f = v0;
-  Eigen::Vector3d v_bias = Eigen::Vector3d::Zero();
-  Eigen::Vector3d r_bias = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_go = Eigen::Vector3d::Zero();
-  if (speed_aim) {
-    const Eigen::Vector3d rhat = r_f.normalized();
-    const Eigen::Vector3d dhat = n.cross(rhat);
-    v_go = horizontal_speed * dhat + aim.radius_rate * rhat - v0;
-  }
-
-  bool propellant_limited = false;  // the last iterate needed more burn than available
-  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
-    // Time to go: the burn to depletion is fixed; a speed aim burns for the ideal velocity gain
-    // (here from the previous iterate, limited to the burn available; checked again below).
-    double t_go = t_available;
-    if (speed_aim) {
-      t_go = std::min(-tau * std::expm1(-v_go.norm() / ve), t_available);
-      if (!(t_go > 0.0)) {
-        return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
-      }
-      if (!(t_go < tau)) {
-        return Unsolved(previous, SolveStatus::kInsufficientPropellant, iteration, r_f, v_f);
-      }
-    }
-    ThrustIntegrals ti = ComputeThrustIntegrals(ve, tau, t_go);
-
-    // Gravity varying linearly in time from the current to the predicted cutoff position.
-    const Eigen::Vector3d g_f = PointMassGravity(r_f, mu);
-    Eigen::Vector3d v_grav = (0.5 * t_go) * (g0 + g_f);
-    Eigen::Vector3d r_grav = (t_go * t_go) * (g0 / 3.0 + g_f / 6.0);
-
-    // Aim geometry at the predicted cutoff point: radial and downrange directions in the plane.
-    r_in_plane = r_f - r_f.dot(n) * n;
-    if (!(r_in_plane.norm() > 0.0)) {
-      return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
-    }
-    const Eigen::Vector3d rhat = r_in_plane.normalized();
-    const Eigen::Vector3d dhat = n.cross(rhat);
-
-    // Velocity to be gained (with the bias of the previous iteration).
-    if (speed_aim) {
-      v_go = horizontal_speed * dhat + aim.radius_rate * rhat - v0 - v_grav + v_bias;
-    } else {
-      // Downrange speed w free: |a + w dhat| = L.
-      const Eigen::Vector3d a = aim.radius_rate * rhat - v0 - v_grav + v_bias;
-      const double ad = a.dot(dhat);
-      const double discriminant = ad * ad - a.squaredNorm() + ti.l * ti.l;
-      if (!(discriminant >= 0.0)) {
-        return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
-      }
-      v_go = a + (-ad + std::sqrt(discriminant)) * dhat;
-    }
-    const double v_go_norm = v_go.norm();
-    if (!(v_go_norm > 0.0)) {
-      return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
-    }
-    if (speed_aim) {
-      // The burn the velocity to be gained asks for. The early iterates (from the cold start's
-      // cutoff point above the current position) overestimate it, so a burn longer than the
-      // one available is clamped to it and the iteration goes on: only a solve that still
-      // needs more at its end is short of propellant (below).
-      const double t_needed = -tau * std::expm1(-v_go_norm / ve);
-      if (!(t_needed < tau)) {
-        return Unsolved(previous, SolveStatus::kInsufficientPropellant, iteration, r_f, v_f);
-      }
-      propellant_limited = t_needed > t_available;
-      t_go = std::min(t_needed, t_available);
-      ti = ComputeThrustIntegrals(ve, tau, t_go);
-      r_grav = (t_go * t_go) * (g0 / 3.0 + g_f / 6.0);
-      v_grav = (0.5 * t_go) * (g0 + g_f);
-    }
-    const Eigen::Vector3d lambda = v_go / v_go_norm;
-    const double k = ti.j / ti.l;
-
-    // Position to be gained: radial and out-of-plane parts from the aim, downrange part free
-    // and chosen so that lambda . r_go = S (lambda_dot perpendicular to lambda).
-    Eigen::Vector3d r_go = aim.radius * rhat - r0 - v0 * t_go - r_grav + r_bias;
-    const double lambda_downrange = lambda.dot(dhat);
-    if (!(lambda_downrange > kMinDownrangeCosine)) {
-      return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
-    }
-    r_go -= r_go.dot(dhat) * dhat;
-    r_go += ((ti.s - lambda.dot(r_go)) / lambda_downrange) * dhat;
-    const double denominator = ti.q - ti.s * k;
-    const Eigen::Vector3d lambda_dot = (r_go - ti.s * lambda) / denominator;
-    if (!lambda_dot.allFinite()) {
-      return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
-    }
-
-    // Exact contribution of the normalised law; the bias corrects the linearised one.
-    Eigen::Vector3d v_thrust;
-    Eigen::Vector3d r_thrust;
-    ExactThrustIntegrals(rule, ve, tau, t_go, lambda, lambda_dot, k, v_thrust, r_thrust);
-    v_bias = ti.l * lambda - v_thrust;
-    r_bias = r_go - r_thrust;
-
-    // Predicted cutoff state and its miss.
-    const Eigen::Vector3d r_f_new = r0 + v0 * t_go + r_grav + r_thrust;
-    const Eigen::Vector3d v_f_new = v0 + v_grav + v_thrust;
-    const double position_change = (r_f_new - r_f).norm();
-    const double velocity_change = (v_f_new - v_f).norm();
-    r_f = r_f_new;
-    v_f = v_f_new;
-    if (!r_f.allFinite() || !v_f.allFinite()) {
-      return Unsolved(previous, SolveStatus::kNoSolution, iteration, r_f, v_f);
-    }
-    const double radius_f = r_f.norm();
-    const double radius_miss = radius_f - aim.radius;
-    const double radius_rate_miss = r_f.dot(v_f) / radius_f - aim.radius_rate;
-    const double speed_miss = speed_aim ? v_f.norm() - aim.speed : 0.0;
-    const double plane_position_miss = r_f.dot(n);
-    const double plane_velocity_miss = v_f.dot(n);
-    const bool converged = position_change <= options.position_tolerance &&
-                           velocity_change <= options.velocity_tolerance &&
-                           std::abs(radius_miss) <= options.position_tolerance &&
-                           std::abs(plane_position_miss) <= options.position_tolerance &&
-                           std::abs(radius_rate_miss) <= options.velocity_tolerance &&
-                           std::abs(speed_miss) <= options.velocity_tolerance &&
-                           std::abs(plane_velocity_miss) <= options.velocity_tolerance;
-    if (converged) {
-      SteeringSolution solution;
-      solution.parameters.lambda_I = lambda;
-      solution.parameters.lambda_dot_I = lambda_dot;
-      solution.parameters.t_ref = t + k;
-      solution.parameters.t_solve = t;
-      solution.parameters.t_go = t_go;
-      solution.parameters.valid = true;
-      solution.status = SolveStatus::kConverged;
-      solution.iterations = iteration;
-      solution.predicted_p_I = r_f;
-      solution.predicted_v_I = v_f;
-      return solution;
-    }
-  }
-  return Unsolved(
-      previous,
-      propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
-      options.max_iterations, r_f, v_f);
+  solution.parameters.lambda_I = r.lambda;
+  solution.parameters.lambda_dot_I = r.lambda_dot;
+  solution.parameters.t_ref = t + r.k;
+  solution.parameters.t_solve = t;
+  solution.parameters.t_go = r.t_go;
+  solution.parameters.valid = true;
+  return solution;
 }
 
 Eigen::Vector3d ThrustDirection(const SteeringParameters& parameters, double t) {

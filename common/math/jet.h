@@ -22,6 +22,9 @@
 
 namespace titan::math {
 
+//! The width of the jets of the flights' variational pass (sim/tangent.h).
+inline constexpr int kTangentWidth = 8;
+
 template <int N>
 struct Jet {
   using Vector = Eigen::Matrix<double, N, 1>;
@@ -55,9 +58,8 @@ struct Jet {
     return *this;
   }
   Jet& operator/=(const Jet& o) {
-    const double inv = 1.0 / o.a;
-    a *= inv;
-    v = (v - a * o.v) * inv;
+    a /= o.a;
+    v = (v - a * o.v) * (1.0 / o.a);
     return *this;
   }
   Jet& operator+=(double s) {
@@ -74,9 +76,8 @@ struct Jet {
     return *this;
   }
   Jet& operator/=(double s) {
-    const double inv = 1.0 / s;
-    a *= inv;
-    v *= inv;
+    a /= s;
+    v *= 1.0 / s;
     return *this;
   }
 };
@@ -132,16 +133,16 @@ template <int N>
 Jet<N> operator*(double s, const Jet<N>& x) {
   return Jet<N>(s * x.a, s * x.v);
 }
+// The values of quotients are the double quotients (bit for bit), so that code templated on
+// its scalar takes the same branches with jets as with doubles.
 template <int N>
 Jet<N> operator/(const Jet<N>& x, const Jet<N>& y) {
-  const double inv = 1.0 / y.a;
-  const double q = x.a * inv;
-  return Jet<N>(q, (x.v - q * y.v) * inv);
+  const double q = x.a / y.a;
+  return Jet<N>(q, (x.v - q * y.v) * (1.0 / y.a));
 }
 template <int N>
 Jet<N> operator/(const Jet<N>& x, double s) {
-  const double inv = 1.0 / s;
-  return Jet<N>(x.a * inv, x.v * inv);
+  return Jet<N>(x.a / s, x.v * (1.0 / s));
 }
 template <int N>
 Jet<N> operator/(double s, const Jet<N>& x) {
@@ -220,6 +221,10 @@ Jet<N> exp(const Jet<N>& x) {
 template <int N>
 Jet<N> expm1(const Jet<N>& x) {
   return Jet<N>(std::expm1(x.a), x.v * std::exp(x.a));
+}
+template <int N>
+Jet<N> log1p(const Jet<N>& x) {
+  return Jet<N>(std::log1p(x.a), x.v * (1.0 / (1.0 + x.a)));
 }
 template <int N>
 Jet<N> log(const Jet<N>& x) {

@@ -19,7 +19,7 @@
 namespace titan::sim {
 
 //! Seed directions one tangent pass carries (several passes cover more).
-inline constexpr int kTangentWidth = 8;
+inline constexpr int kTangentWidth = math::kTangentWidth;
 using TangentScalar = math::Jet<kTangentWidth>;
 using TangentVector = Eigen::Matrix<TangentScalar, Eigen::Dynamic, 1>;
 using TangentVector3 = Eigen::Matrix<TangentScalar, 3, 1>;
