@@ -3,6 +3,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include "service/qos.h"
 #include "service/topics.h"
@@ -15,7 +16,12 @@ namespace dds = eprosima::fastdds::dds;
 ServerDirectory::ServerDirectory(service::Participant& participant) {
   auto* topic = participant.Topic(service::kStatusTopic,
                                   dds::TypeSupport(new titan::ServerStatusPubSubType()));
-  reader_ = participant.Reader(topic, service::StatusReaderQos());
+  reader_ = participant.Reader(topic, service::StatusReaderQos(), unmatched_.get());
+}
+
+ServerDirectory::~ServerDirectory() {
+  // The participant (and the reader) may outlive this directory: no more callbacks here.
+  reader_->set_listener(nullptr);
 }
 
 void ServerDirectory::Update() {
@@ -24,6 +30,7 @@ void ServerDirectory::Update() {
   while (reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (info.valid_data && info.instance_state == dds::ALIVE_INSTANCE_STATE) {
       servers_[sample.server_id()] = sample;
+      writers_[sample.server_id()] = info.publication_handle;
       continue;
     }
     if (info.instance_state != dds::ALIVE_INSTANCE_STATE) {
@@ -31,9 +38,35 @@ void ServerDirectory::Update() {
       titan::ServerStatus key;
       if (reader_->get_key_value(&key, info.instance_handle) == ReturnCode_t::RETCODE_OK) {
         servers_.erase(key.server_id());
+        writers_.erase(key.server_id());
       }
     }
   }
+  // A server whose status writer stopped matching is gone (no sample says so).
+  for (const auto& handle : unmatched_->Take()) {
+    for (auto it = writers_.begin(); it != writers_.end();) {
+      if (it->second == handle) {
+        servers_.erase(it->first);
+        it = writers_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+}
+
+void ServerDirectory::Unmatched::on_subscription_matched(
+    dds::DataReader* /*reader*/, const dds::SubscriptionMatchedStatus& info) {
+  if (info.current_count_change >= 0) return;
+  const std::lock_guard lock(mutex_);
+  gone_.push_back(info.last_publication_handle);
+}
+
+std::vector<dds::InstanceHandle_t> ServerDirectory::Unmatched::Take() {
+  const std::lock_guard lock(mutex_);
+  std::vector<dds::InstanceHandle_t> gone;
+  gone.swap(gone_);
+  return gone;
 }
 
 bool ServerDirectory::WaitForServers(const std::string& server_id, double timeout_s,

@@ -4,9 +4,13 @@
 
 #include <chrono>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "service/participant.h"
 #include "titan.h"
@@ -16,8 +20,15 @@ namespace titan::client {
 class ServerDirectory {
  public:
   explicit ServerDirectory(service::Participant& participant);
+  ~ServerDirectory();
+  ServerDirectory(const ServerDirectory&) = delete;
+  ServerDirectory& operator=(const ServerDirectory&) = delete;
 
-  //! Reads the announcements that arrived; a disposed or lost server is dropped.
+  //! Reads the announcements that arrived; a disposed or lost server is dropped. Lost: its
+  //! status instance is no longer alive, or its status writer no longer matches this reader
+  //! (its participant's lease expired, e.g. the server was killed). The second is watched
+  //! because Fast DDS 2.9 does not deliver a NOT_ALIVE sample when a writer's participant is
+  //! dropped, so a killed server would otherwise stay listed for ever.
   void Update();
   //! Waits until `server_id` (or, if empty, any server) has announced itself, then (for any
   //! server) `settle_s` more so that every live server is seen. False on timeout.
@@ -33,8 +44,24 @@ class ServerDirectory {
   const std::map<std::string, titan::ServerStatus>& servers() const { return servers_; }
 
  private:
+  //! Collects the status writers that stopped matching (called on a DDS thread).
+  class Unmatched : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    void on_subscription_matched(
+        eprosima::fastdds::dds::DataReader* reader,
+        const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+    std::vector<eprosima::fastdds::dds::InstanceHandle_t> Take();
+
+   private:
+    std::mutex mutex_;
+    std::vector<eprosima::fastdds::dds::InstanceHandle_t> gone_;
+  };
+
+  std::unique_ptr<Unmatched> unmatched_ = std::make_unique<Unmatched>();  // outlives reader_
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::map<std::string, titan::ServerStatus> servers_;
+  //! The status writer of each listed server.
+  std::map<std::string, eprosima::fastdds::dds::InstanceHandle_t> writers_;
 };
 
 }  // namespace titan::client

@@ -307,6 +307,10 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
       position = 0;
     }
     if (position > 0) {
+      {
+        const std::lock_guard lock(mutex_);
+        records_[id].position = position;
+      }
       PublishProgress(id, client, "QUEUED", position, 0, 0.0, identity);
       log_.Info("request " + id + " from " + client + ": queued at position " +
                 std::to_string(position) + " (" +
@@ -324,6 +328,8 @@ void Server::OnRequest(const titan::TargetingRequest& request, const SampleIdent
     reject("server " + options_.server_id + " is shutting down");
     return;
   }
+  // Queued ahead of other clients' jobs (fair share): their positions moved back.
+  PublishQueuePositions();
 }
 
 void Server::OnCancel(const titan::Cancel& cancel) {
@@ -406,6 +412,7 @@ void Server::ForgetProgress(const std::string& request_id) {
 }
 
 void Server::PublishQueuePositions() {
+  const std::lock_guard positions(positions_mutex_);
   const auto waiting = queue_.Waiting();
   for (std::size_t i = 0; i < waiting.size(); ++i) {
     std::string client;
@@ -414,7 +421,9 @@ void Server::PublishQueuePositions() {
     {
       const std::lock_guard lock(mutex_);
       const auto it = records_.find(waiting[i]);
-      if (it == records_.end()) continue;
+      if (it == records_.end() || it->second.state != State::kQueued) continue;
+      if (it->second.position == i + 1) continue;  // unchanged
+      it->second.position = i + 1;
       client = it->second.client_id;
       related = it->second.request_identity;
       elapsed = std::chrono::duration<double>(Clock::now() - it->second.accepted).count();

@@ -79,6 +79,7 @@ class Server {
     bool simulate_only = true;
     bool cancel_on_disconnect = false;
     eprosima::fastrtps::rtps::GUID_t writer;  //!< the client's request writer
+    std::size_t position = 0;                 //!< the queue position last sent in a QUEUED progress
   };
 
   class RequestListener;
@@ -101,6 +102,9 @@ class Server {
                        const targeting::IterationReport* iteration = nullptr);
   void PublishResult(const titan::Result& result,
                      const eprosima::fastrtps::rtps::SampleIdentity& related);
+  //! Sends QUEUED progress to every waiting job whose position in the run order changed since
+  //! its last QUEUED message (the queue moved, a job was cancelled, or another client's job
+  //! was queued ahead of it).
   void PublishQueuePositions();
   //! Unregisters the request's progress instance once it is FINISHED (bounded histories).
   void ForgetProgress(const std::string& request_id);
@@ -116,6 +120,8 @@ class Server {
 
   std::mutex mutex_;         // records_ and running_
   std::mutex intake_mutex_;  // a job's QUEUED progress goes out before its RUNNING
+  // One PublishQueuePositions at a time, so that the last positions sent are the latest order.
+  std::mutex positions_mutex_;
   // Serialises writes and unregistrations on the progress and result writers: the key
   // computation of fastddsgen 2.3 types (getKey) uses a buffer inside the shared type object,
   // so two threads writing keyed samples at once race on it (found with ThreadSanitizer).

@@ -34,6 +34,13 @@ int ResolveDomain(long from_command_line) {
 
 Participant::Participant(int domain, const std::string& name) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
+  // Fast DDS 2.9 reads FASTRTPS_DEFAULT_PROFILES_FILE only in load_profiles (create_participant
+  // calls it too, but after the QoS below was copied): without this call the default QoS is the
+  // built-in one (20 s lease, every interface, multicast discovery) and the profile is ignored.
+  if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(
+        "could not load the Fast DDS XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE)");
+  }
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(name);
   participant_ = factory->create_participant(domain, qos);

@@ -1,7 +1,8 @@
 #pragma once
 // RAII over a Fast DDS domain participant and the entities it creates. The participant is made
-// with PARTICIPANT_QOS_DEFAULT so that the XML profile named by FASTRTPS_DEFAULT_PROFILES_FILE
-// applies (deploy/dds/loopback.xml keeps all traffic on this machine).
+// with the factory's default QoS after the XML profiles are loaded, so that the default profile
+// of the file named by FASTRTPS_DEFAULT_PROFILES_FILE applies (deploy/dds/loopback.xml keeps all
+// traffic on this machine); only the participant's name is set here.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>

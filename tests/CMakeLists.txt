@@ -39,6 +39,13 @@ if(TITAN_BUILD_SERVICE)
     set_tests_properties(integration_${name} PROPERTIES LABELS integration TIMEOUT 180
       ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
   endforeach()
+  # Many users, failures, several servers, a Discovery Server (each under a minute).
+  foreach(name fairness many_clients killed_client server_restart two_servers discovery_server)
+    add_test(NAME integration_${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${name}_test.sh ${PROJECT_BINARY_DIR})
+    set_tests_properties(integration_${name} PROPERTIES LABELS integration TIMEOUT 180
+      ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
+  endforeach()
   add_test(NAME integration_optimize
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/optimize_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(integration_optimize PROPERTIES LABELS integration TIMEOUT 400

@@ -4,7 +4,9 @@
 #   service_setup BIN_DIR OFFSET   sets bin, TITAN_DDS_DOMAIN (base + OFFSET), work (temp dir)
 #   start_server ID [OPTIONS...]   starts titan-server in the background, waits for "ready"
 #   stop_server                    SIGTERM, waits, fails unless it exits 0
-#   fail MESSAGE                   prints the message and the server log, exits 1
+#   launch_server LOG ID [OPTS...] starts another titan-server logging to LOG, waits for
+#                                  "ready"; its pid is in launched_pid (stopped on exit)
+#   fail MESSAGE                   prints the message and the server logs, exits 1
 set -euo pipefail
 
 service_setup() {
@@ -30,8 +32,25 @@ service_cleanup() {
 
 fail() {
   echo "FAIL: $*"
-  if [ -f "$work/server.log" ]; then echo "--- server log"; cat "$work/server.log"; fi
+  for log in "$work"/*.log; do
+    [ -f "$log" ] || continue
+    echo "--- $(basename "$log")"
+    cat "$log"
+  done
   exit 1
+}
+
+launch_server() {
+  local log="$1" id="$2"
+  shift 2
+  "$bin/server/titan-server" --server-id "$id" --run-for 300 "$@" 2>"$log" &
+  launched_pid=$!
+  for _ in $(seq 1 100); do
+    grep -q " ready on domain " "$log" && return 0
+    kill -0 "$launched_pid" 2>/dev/null || fail "server $id exited at start-up"
+    sleep 0.1
+  done
+  fail "server $id did not announce readiness"
 }
 
 start_server() {
@@ -56,11 +75,23 @@ stop_server() {
   grep -q "stopped" "$work/server.log" || fail "the server did not log its stop"
 }
 
-# Waits until the server log matches a pattern (10 s).
+# Waits until the server log (or the file given second) matches a pattern (10 s).
 wait_for_log() {
+  local file="${2:-$work/server.log}"
   for _ in $(seq 1 100); do
-    grep -q "$1" "$work/server.log" && return 0
+    grep -q "$1" "$file" && return 0
     sleep 0.1
   done
-  fail "the server log never showed: $1"
+  fail "$(basename "$file") never showed: $1"
+}
+
+# Waits until the server log (or the file given third) has at least N lines matching a pattern
+# (20 s).
+wait_for_count() {
+  local file="${3:-$work/server.log}"
+  for _ in $(seq 1 200); do
+    [ "$(grep -c -- "$1" "$file" || true)" -ge "$2" ] && return 0
+    sleep 0.1
+  done
+  fail "$(basename "$file") never showed $2 lines matching: $1"
 }
