@@ -6,6 +6,8 @@ namespace dds = eprosima::fastdds::dds;
 
 namespace {
 
+constexpr uint32_t kHeartbeatNs = 100'000'000;  // [ns] 0.1 s
+
 // Topics keyed by request id have one instance per request: the Fast DDS default of at most 10
 // instances per endpoint would refuse the eleventh. Instances are bounded instead by being
 // unregistered when done (results after their lifetime, progress when finished, requests when
@@ -26,6 +28,12 @@ dds::DataWriterQos WriterQos(dds::DurabilityQosPolicyKind durability, int depth,
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = depth;
   if (per_request) OneInstancePerRequest(qos.resource_limits(), depth);
+  // A reader acknowledges in answer to a heartbeat. With the user transports of the profiles
+  // (deploy/dds/) Fast DDS 2.9 sent no heartbeat with the data here, so a sample waited for the
+  // periodic one (default every 3 s) to be acknowledged: wait_for_acknowledgments after each
+  // request (titan-client) and at shutdown (titan-server) took up to 3 s. Heartbeats are sent
+  // only while samples are unacknowledged.
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, kHeartbeatNs);
   return qos;
 }
 

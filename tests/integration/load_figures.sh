@@ -12,7 +12,7 @@ count="${3:-125}"
 model="${4:-3dof}"
 data="$(cd "$(dirname "$0")/../../data" && pwd)"
 id="load-figures-$$"
-start_server "$id" --jobs 2 --log-level warn
+start_server "$id" --jobs 2
 rss() { awk '/^VmRSS/ {print $2}' "/proc/$server_pid/status"; }
 sleep 2
 idle_kb=$(rss)
