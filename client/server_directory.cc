@@ -73,17 +73,31 @@ bool ServerDirectory::WaitForServers(const std::string& server_id, double timeou
                                      double settle_s) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  std::optional<Clock::time_point> first_seen;
+  // For any server: settled once the set of servers and the number of matched status writers
+  // have not changed for settle_s, and every matched writer's server has announced itself (a
+  // server discovered a moment later than another is still seen).
+  auto last_change = start;
+  std::size_t seen = 0;
+  int matched = 0;
   for (;;) {
     Update();
     const auto now = Clock::now();
-    const bool found = server_id.empty() ? !servers_.empty() : IsLive(server_id);
-    if (found && !first_seen) first_seen = now;
-    if (found && (!server_id.empty() ||
-                  std::chrono::duration<double>(now - *first_seen).count() >= settle_s)) {
+    dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    if (servers_.size() != seen || status.current_count != matched) {
+      seen = servers_.size();
+      matched = status.current_count;
+      last_change = now;
+    }
+    if (!server_id.empty()) {
+      if (IsLive(server_id)) return true;
+    } else if (!servers_.empty() && static_cast<std::size_t>(matched) <= servers_.size() &&
+               std::chrono::duration<double>(now - last_change).count() >= settle_s) {
       return true;
     }
-    if (std::chrono::duration<double>(now - start).count() >= timeout_s) return found;
+    if (std::chrono::duration<double>(now - start).count() >= timeout_s) {
+      return server_id.empty() ? !servers_.empty() : IsLive(server_id);
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }

@@ -30,8 +30,10 @@ class ServerDirectory {
   //! because Fast DDS 2.9 does not deliver a NOT_ALIVE sample when a writer's participant is
   //! dropped, so a killed server would otherwise stay listed for ever.
   void Update();
-  //! Waits until `server_id` (or, if empty, any server) has announced itself, then (for any
-  //! server) `settle_s` more so that every live server is seen. False on timeout.
+  //! Waits until `server_id` (or, if empty, any server) has announced itself; for any server,
+  //! until the servers seen and the matched status writers have not changed for `settle_s` and
+  //! every matched writer's server has announced itself, so that every live server is seen.
+  //! False if none (or not `server_id`) is seen within `timeout_s`.
   bool WaitForServers(const std::string& server_id, double timeout_s, double settle_s);
 
   //! The server to send a request to: `server_id` if given (and live), else the least loaded
