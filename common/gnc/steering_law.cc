@@ -167,7 +167,8 @@ SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>&
   const GaussLegendreRule& rule = kGaussLegendreRule;
   const Eigen::Vector3d& n = aim.n;
   const Vec3<S> g0 = PointMassGravity(r0, mu);
-  const S horizontal_speed = speed_aim ? S(sqrt(aim.speed * aim.speed - aim.radius_rate * aim.radius_rate)) : S(0.0);
+  const S horizontal_speed =
+      speed_aim ? S(sqrt(aim.speed * aim.speed - aim.radius_rate * aim.radius_rate)) : S(0.0);
 
   // Cold start from the state alone: the cutoff position is first taken at the aim radius above
   // the current position projected into the target plane, no bias.
@@ -294,8 +295,9 @@ SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>&
       return out;
     }
   }
-  return Stop(propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
-              options.max_iterations, r_f, v_f);
+  return Stop(
+      propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
+      options.max_iterations, r_f, v_f);
 }
 
 }  // namespace
@@ -434,9 +436,8 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
   const double tau = performance.mass / performance.mass_flow;
   const AimOf<double> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
   // t_available may be +infinity for a speed aim.
-  const SolveOutcome<double> r =
-      SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
-                !burn_to_depletion, options);
+  const SolveOutcome<double> r = SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau,
+                                           burnout_time - t, mu, !burn_to_depletion, options);
   SteeringSolution solution;
   solution.status = r.status;
   solution.iterations = r.iterations;
@@ -465,6 +466,65 @@ Eigen::Vector3d ThrustDirection(const SteeringParameters& parameters, double t) 
   }
   const Eigen::Vector3d u = parameters.lambda_I + parameters.lambda_dot_I * (t - parameters.t_ref);
   return u / u.norm();
+}
+
+namespace {
+
+Eigen::Vector3d Values(const SteeringJet3& v) { return {v.x().a, v.y().a, v.z().a}; }
+
+SteeringParameters Values(const TangentSteeringParameters& p) {
+  SteeringParameters out;
+  out.lambda_I = Values(p.lambda_I);
+  out.lambda_dot_I = Values(p.lambda_dot_I);
+  out.t_ref = p.t_ref.a;
+  out.t_solve = p.t_solve.a;
+  out.t_go = p.t_go.a;
+  out.valid = p.valid;
+  return out;
+}
+
+}  // namespace
+
+TangentSteeringSolution SolveSteeringTangent(
+    const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
+    const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,
+    const TangentSteeringParameters& previous, bool burn_to_depletion,
+    const SteeringJet& burnout_time, const SteeringSolverOptions& options) {
+  StageAim aim_values;
+  aim_values.radius = aim.radius.a;
+  aim_values.radius_rate = aim.radius_rate.a;
+  aim_values.speed = aim.speed.a;
+  aim_values.orbit_normal_I = aim.orbit_normal_I;
+  const VehiclePerformance performance{thrust, mass.a, mass_flow};
+  ValidateSteeringInputs("SolveSteeringTangent", aim_values, t.a, Values(p_I), Values(v_I),
+                         performance, mu, Values(previous), burn_to_depletion, burnout_time.a,
+                         options);
+  const SteeringJet tau = mass / mass_flow;
+  const AimOf<SteeringJet> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
+  const SolveOutcome<SteeringJet> r =
+      SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
+                !burn_to_depletion, options);
+  TangentSteeringSolution solution;
+  solution.status = r.status;
+  solution.iterations = r.iterations;
+  if (r.status != SolveStatus::kConverged) {
+    solution.parameters = previous;
+    return solution;
+  }
+  solution.parameters.lambda_I = r.lambda;
+  solution.parameters.lambda_dot_I = r.lambda_dot;
+  solution.parameters.t_ref = t + r.k;
+  solution.parameters.t_solve = t;
+  solution.parameters.t_go = r.t_go;
+  solution.parameters.valid = true;
+  return solution;
+}
+
+SteeringJet3 TangentThrustDirection(const TangentSteeringParameters& parameters,
+                                    const SteeringJet& t) {
+  (void)ThrustDirection(Values(parameters), t.a);  // the checks
+  const SteeringJet3 u = parameters.lambda_I + parameters.lambda_dot_I * (t - parameters.t_ref);
+  return u / Norm(u);
 }
 
 }  // namespace titan::gnc

@@ -39,6 +39,7 @@
 #include <string_view>
 
 #include "common/gnc/aim_points.h"
+#include "common/math/jet.h"
 
 namespace titan::gnc {
 
@@ -156,5 +157,49 @@ void ValidateSteeringInputs(std::string_view caller, const StageAim& aim, double
 //! Unit thrust direction [-] of the law at time t [s] (any t; no clamping needed). Throws
 //! std::invalid_argument if parameters.valid is false or t is not finite.
 Eigen::Vector3d ThrustDirection(const SteeringParameters& parameters, double t);
+
+// ---- The solve in jets (the variational pass of the flights, sim/tangent.h) ---------------
+
+using SteeringJet = math::Jet<math::kTangentWidth>;
+using SteeringJet3 = Eigen::Matrix<SteeringJet, 3, 1>;
+
+//! SteeringParameters in jets.
+struct TangentSteeringParameters {
+  SteeringJet3 lambda_I;      //!< [-]
+  SteeringJet3 lambda_dot_I;  //!< [1/s]
+  SteeringJet t_ref;          //!< [s]
+  SteeringJet t_solve;        //!< [s]
+  SteeringJet t_go;           //!< [s]
+  bool valid = false;
+};
+
+//! StageAim with its radius, radius rate and speed in jets (speed's value NaN when free).
+struct TangentStageAim {
+  SteeringJet radius;       //!< [m]
+  SteeringJet radius_rate;  //!< [m/s]
+  SteeringJet speed;        //!< [m/s]
+  Eigen::Vector3d orbit_normal_I = Eigen::Vector3d::UnitZ();
+};
+
+struct TangentSteeringSolution {
+  TangentSteeringParameters parameters;  //!< previous unchanged unless converged
+  SolveStatus status = SolveStatus::kNoSolution;
+  int iterations = 0;
+};
+
+//! SolveSteering in jets: the same iteration, every branch taken on the values, so the values
+//! are SolveSteering's to rounding and the derivatives those of the iteration as executed (the
+//! converged solve stops within its tolerances of the fixed point, so they are its implicit
+//! derivative to that accuracy). The performance's mass is a jet (thrust and flow constants).
+//! Throws as SolveSteering (checked on the values).
+TangentSteeringSolution SolveSteeringTangent(
+    const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
+    const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,
+    const TangentSteeringParameters& previous, bool burn_to_depletion,
+    const SteeringJet& burnout_time, const SteeringSolverOptions& options = {});
+
+//! ThrustDirection in jets.
+SteeringJet3 TangentThrustDirection(const TangentSteeringParameters& parameters,
+                                    const SteeringJet& t);
 
 }  // namespace titan::gnc

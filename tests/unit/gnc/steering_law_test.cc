@@ -614,5 +614,80 @@ TEST(SolveSteeringTest, OptionsValidateNamesTheField) {
   EXPECT_NEAR(performance.ExhaustVelocity(), 316.0 * kG0, 1e-12);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The solve in jets
+
+// The parameters of a solve as one vector: lambda, lambda_dot, t_ref, t_go.
+Eigen::Matrix<double, 8, 1> Flat(const SteeringParameters& p) {
+  Eigen::Matrix<double, 8, 1> f;
+  f << p.lambda_I, p.lambda_dot_I, p.t_ref, p.t_go;
+  return f;
+}
+
+// The jets of the solve along the position (3), the velocity (3), the mass and the aim radius
+// against central differences of SolveSteering (steps 30 m, 0.03 m/s, 3 kg, 30 m: the solve stops
+// within 1 mm and 1 um/s of its fixed point, so smaller steps see that, larger ones curvature).
+void CheckJetsAgainstCentralDifferences(const Case& c, const char* name) {
+  const SteeringSolution s = Solve(c);
+  ASSERT_EQ(s.status, SolveStatus::kConverged);
+  TangentStageAim aim;
+  aim.radius = SteeringJet::Seed(c.aim.radius, 7);
+  aim.radius_rate = SteeringJet(c.aim.radius_rate);
+  aim.speed = SteeringJet(c.aim.speed);
+  aim.orbit_normal_I = c.aim.orbit_normal_I;
+  SteeringJet3 p, v;
+  for (int i = 0; i < 3; ++i) {
+    p[i] = SteeringJet::Seed(c.p[i], i);
+    v[i] = SteeringJet::Seed(c.v[i], 3 + i);
+  }
+  const SteeringJet mass = SteeringJet::Seed(c.performance.mass, 6);
+  // The stage I burnout time moves with the mass only through its own definition (fixed here).
+  const TangentSteeringSolution j = SolveSteeringTangent(
+      aim, SteeringJet(c.t), p, v, c.performance.thrust, mass, c.performance.mass_flow, kMu, {},
+      c.burn_to_depletion, SteeringJet(c.burnout_time));
+  ASSERT_EQ(j.status, SolveStatus::kConverged);
+  EXPECT_EQ(j.iterations, s.iterations);
+  // Values to rounding (Eigen may sum a double vector's squares in another order).
+  EXPECT_NEAR(j.parameters.t_go.a, s.parameters.t_go, 1e-12 * s.parameters.t_go);
+  EXPECT_NEAR(j.parameters.lambda_I.x().a, s.parameters.lambda_I.x(), 1e-14);
+  const double steps[8] = {30.0, 30.0, 30.0, 0.03, 0.03, 0.03, 3.0, 30.0};
+  const SteeringJet* flat[8] = {&j.parameters.lambda_I[0],     &j.parameters.lambda_I[1],
+                                &j.parameters.lambda_I[2],     &j.parameters.lambda_dot_I[0],
+                                &j.parameters.lambda_dot_I[1], &j.parameters.lambda_dot_I[2],
+                                &j.parameters.t_ref,           &j.parameters.t_go};
+  double worst = 0.0;
+  for (int d = 0; d < 8; ++d) {
+    Case up = c, down = c;
+    if (d < 3) up.p[d] += steps[d], down.p[d] -= steps[d];
+    if (d >= 3 && d < 6) up.v[d - 3] += steps[d], down.v[d - 3] -= steps[d];
+    if (d == 6) up.performance.mass += steps[d], down.performance.mass -= steps[d];
+    if (d == 7) up.aim.radius += steps[d], down.aim.radius -= steps[d];
+    const SteeringSolution su = Solve(up), sd = Solve(down);
+    ASSERT_EQ(su.status, SolveStatus::kConverged);
+    ASSERT_EQ(sd.status, SolveStatus::kConverged);
+    const Eigen::Matrix<double, 8, 1> cd =
+        (Flat(su.parameters) - Flat(sd.parameters)) / (2.0 * steps[d]);
+    for (int k = 0; k < 8; ++k) {
+      // The scale of each output's partials: the largest over the directions' steps.
+      const double jet = flat[k]->v[d];
+      const double scale = std::max(std::abs(cd[k]), 1e-3 * std::abs(flat[k]->v.maxCoeff()));
+      const double err = std::abs(jet - cd[k]) / std::max(scale, 1e-300);
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 2e-3) << name << ": output " << k << " along " << d << ": jet " << jet
+                           << ", central " << cd[k];
+    }
+  }
+  std::printf("[ measure ] %s solve jets against central differences: worst relative %.1e\n", name,
+              worst);
+}
+
+TEST(SolveSteeringTangentTest, StageTwoJetsAreThePartialsOfTheSolve) {
+  CheckJetsAgainstCentralDifferences(StageTwoCase(), "stage II");
+}
+
+TEST(SolveSteeringTangentTest, StageOneJetsAreThePartialsOfTheSolve) {
+  CheckJetsAgainstCentralDifferences(StageOneCase(), "stage I");
+}
+
 }  // namespace
 }  // namespace titan::gnc
