@@ -8,6 +8,7 @@
 // their own states after these 11.
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "common/gnc/open_loop_steering.h"
 #include "common/mission/mission.h"
 #include "common/sim/event_sequencer.h"
+#include "common/sim/tangent.h"
 
 namespace titan::sim {
 
@@ -117,6 +119,33 @@ class AscentModes {
   //! The message is built only here.
   std::string guidance_failure() const;
   const gnc::OpenLoopSchedule& schedule() const { return schedule_; }  //!< stage 0 rates
+
+  // ---- The variational pass (sim/tangent.h; ascent_modes_tangent.cc) ------------------------
+  // The jets of the discrete state the modes hold (the guidance's held parameters, the held
+  // direction, stage I's ignition time, the cutoff mass), kept beside the doubles and updated
+  // after them: every Tangent* call follows the double call of the same event or break time.
+
+  //! Starts the jets; the stage I aim's radius and radius rate take the seed directions given
+  //! (-1: none).
+  void EnableTangent(int stage1_aim_radius_direction, int stage1_aim_radius_rate_direction);
+  //! After OnEvent(name, t, x): the jets of its effects (t, x the jets there).
+  void TangentOnEvent(std::string_view name, const TangentScalar& t, const TangentVector& x);
+  //! After OnBreakTime(t, x): a guidance cycle's new parameters, in jets.
+  void TangentOnBreakTime(const TangentScalar& t, const TangentVector& x);
+  //! CommandAttitude in jets.
+  TangentMatrix3 TangentCommandAttitude(const TangentScalar& t, const TangentVector& x) const;
+  //! CommandRate in jets, off open-loop steering (the open-loop rate is the flight's, with its
+  //! seeds); R_cmd is TangentCommandAttitude(t, x).
+  TangentVector3 TangentGuidedCommandRate(const TangentScalar& t,
+                                          const TangentMatrix3& R_cmd) const;
+  //! The event a break time b moves with: the guidance start for a guidance cycle (they are
+  //! counted from it), else empty (fixed).
+  std::string_view BreakTimeOrigin(double b) const;
+  //! StateCondition in jets.
+  TangentScalar TangentStateCondition(std::string_view name, const TangentScalar& t,
+                                      const TangentVector& x) const;
+  //! The cutoff mass's jet (zero before stage II shutdown) [kg].
+  const TangentScalar& tangent_cutoff_mass() const { return tangent_->cutoff_mass; }
   const mission::Mission& mission() const { return mission_; }
   const vehicle::Vehicle& vehicle() const { return vehicle_; }
 
@@ -154,6 +183,17 @@ class AscentModes {
     gnc::SolveStatus status = gnc::SolveStatus::kConverged;
   };
   Failure failure_;
+
+  void TangentRunGuidance(const TangentScalar& t, const TangentVector& x);
+  struct Tangent {
+    gnc::TangentSteeringParameters held;
+    TangentVector3 hold_direction;
+    TangentScalar stage1_ignition;
+    TangentScalar cutoff_mass;
+    gnc::TangentStageAim stage1_aim;
+    gnc::TangentStageAim stage2_aim;
+  };
+  std::optional<Tangent> tangent_;
 };
 
 }  // namespace titan::sim

@@ -207,6 +207,7 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
         // A step that lands on a break time, whatever else stopped it there, runs the cycle.
         if (!done && std::find(breaks.begin(), breaks.end(), t) != breaks.end()) {
           system.OnBreakTime(t, x);
+          if (listener != nullptr) listener->OnBreakTimeReached(t, x);
         }
         break;
       case StopReason::kStepLimit:

@@ -130,6 +130,11 @@ class SequenceListener : public StepListener {
                                 const std::vector<std::string_view>& conditions) = 0;
   //! After event `name` fired at t and the system applied its jump (x is the state after it).
   virtual void OnEventFired(std::string_view name, double t, const Eigen::VectorXd& x) = 0;
+  //! After the system's OnBreakTime(t, x) at a break time.
+  virtual void OnBreakTimeReached(double t, const Eigen::VectorXd& x) {
+    (void)t;
+    (void)x;
+  }
 };
 
 //! Checks the specs against each other and the system: unique non-empty names, known

@@ -153,8 +153,9 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   // --- The variational pass (sim/tangent.h).
 
   //! The jets of the schedule's rates and accelerations: constants, plus the seeds.
-  void SetTangentSeeds(const std::vector<OpenLoopSeed>& seeds) {
-    rate_jets_.emplace(modes_.schedule(), seeds);
+  void SetTangentSeeds(const TangentSeeds& seeds) {
+    rate_jets_.emplace(modes_.schedule(), seeds.open_loop);
+    modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate);
   }
 
   void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
@@ -164,15 +165,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
 
   TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
                                  const TangentVector& x) const override {
-    if (name == "stage2_propellant") return x[kMassIndex] - modes_.Stage2DepletionMass();
-    if (name == "stage1_propellant") {
-      const auto& stage = vehicle_.stage(0);
-      return stage.depletable_propellant() - stage.total_flow() * (t - stage1_ignition_);
-    }
-    if (modes_.IsStateCondition(name)) {
-      throw std::logic_error("the variational pass does not cover the condition '" +
-                             std::string(name) + "' yet");
-    }
+    if (modes_.IsStateCondition(name)) return modes_.TangentStateCondition(name, t, x);
     const TangentEvaluation e = TangentEvaluate(t, x);
     if (name == "liftoff") return e.thrust - e.weight;
     if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
@@ -188,9 +181,14 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   }
 
   void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) const override {
-    (void)x;
-    if (name == "stage1_ignition") stage1_ignition_ = t;
+    modes_.TangentOnEvent(name, t, x);
   }
+
+  void TangentBreakTime(const TangentScalar& t, const TangentVector& x) const override {
+    modes_.TangentOnBreakTime(t, x);
+  }
+
+  std::string_view BreakTimeOrigin(double b) const override { return modes_.BreakTimeOrigin(b); }
 
   //! The sample quantities the constraints read, in jets.
   TangentSample TangentSampleAt(const TangentScalar& t, const TangentVector& x) const {
@@ -295,12 +293,6 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   }
 
   TangentEvaluation TangentEvaluate(const TangentScalar& t, const TangentVector& x) const {
-    if (modes_.steering() != Steering::kOpenLoop) {
-      throw std::logic_error(
-          "the variational pass covers stage 0 (open-loop steering) only so far; it was asked "
-          "to go on into closed-loop steering at t = " +
-          util::Str(t.a) + " s");
-    }
     if (ideal_load_relief_) {
       throw std::logic_error("the variational pass does not cover ideal load relief yet");
     }
@@ -311,8 +303,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     const TangentVector3 v(x[3], x[4], x[5]);
     const TangentScalar& m = x[kMassIndex];
     const TangentVector4 q_cmd(x[7], x[8], x[9], x[10]);
-    const TangentVector4 q_unit = q_cmd / sqrt(q_cmd.squaredNorm());
-    const TangentMatrix3 R_IB = TangentRotationMatrix(q_unit);
+    const TangentMatrix3 R_IB = modes_.TangentCommandAttitude(t, x);
     const TangentScalar theta = mission_epoch_angle_ + environment::wgs84::kRotationRate * t;
     e.air = ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
     const TangentScalar& p_amb = e.air.pressure;
@@ -352,7 +343,9 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
       q_dot = TangentQuaternionRate(q_cmd, R_IB.transpose() * w_E_jet, quaternion_gain_);
     } else {
       v_dot = R_IB * force_B / m + g;
-      q_dot = TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_);
+      q_dot = modes_.steering() == Steering::kOpenLoop
+                  ? TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_)
+                  : TangentVector4::Constant(TangentScalar(0.0));
     }
     for (int i = 0; i < 3; ++i) {
       e.xdot[i] = v[i];
@@ -368,14 +361,13 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     return rate_jets_->Rate(t, modes_.phase_time());
   }
 
-  AscentModes modes_;
+  mutable AscentModes modes_;  // mutable for its jets (the tangent calls are const)
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   double quaternion_gain_;
   bool ideal_load_relief_;
   double mission_epoch_angle_;
   std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
-  mutable TangentScalar stage1_ignition_;      // [s] time jet of stage I ignition
   double load_relief_start_;                   // [s]
   double load_relief_end_;                     // [s]
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
@@ -436,7 +428,7 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
           "FlightOptions.ideal_load_relief: the variational pass does not cover it yet");
     }
     seeds->Validate(flight.modes().schedule().segments().size(), kStateSize);
-    flight.SetTangentSeeds(seeds->open_loop);
+    flight.SetTangentSeeds(*seeds);
     const double t0 = mission.event(EventId::kGoInertial).time;
     tracker.emplace(options.integrator.tableau, flight, TangentScalar(t0),
                     InitialJets(flight.InitialState(t0), seeds->initial_state));
@@ -467,6 +459,11 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
   if (tracker) {
     tangent->t_end = tracker->t();
     tangent->x_end = tracker->x();
+    for (const auto& e : result.events) {
+      if (const TangentScalar* jet = tracker->EventTime(e.name)) {
+        tangent->event_times.emplace_back(e.name, *jet);
+      }
+    }
   }
   return result;
 }

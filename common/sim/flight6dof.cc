@@ -200,8 +200,9 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
   // --- The variational pass (sim/tangent.h).
 
-  void SetTangentSeeds(const std::vector<OpenLoopSeed>& seeds) {
-    rate_jets_.emplace(modes_.schedule(), seeds);
+  void SetTangentSeeds(const TangentSeeds& seeds) {
+    rate_jets_.emplace(modes_.schedule(), seeds.open_loop);
+    modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate);
   }
 
   void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
@@ -211,15 +212,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
   TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
                                  const TangentVector& x) const override {
-    if (name == "stage2_propellant") return x[kMassIndex] - modes_.Stage2DepletionMass();
-    if (name == "stage1_propellant") {
-      const auto& stage = vehicle_.stage(0);
-      return stage.depletable_propellant() - stage.total_flow() * (t - stage1_ignition_);
-    }
-    if (modes_.IsStateCondition(name)) {
-      throw std::logic_error("the variational pass does not cover the condition '" +
-                             std::string(name) + "' yet");
-    }
+    if (modes_.IsStateCondition(name)) return modes_.TangentStateCondition(name, t, x);
     const TangentEvaluation e = TangentEvaluate(t, x);
     if (name == "liftoff") return e.thrust - e.weight;
     if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
@@ -234,8 +227,14 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     return TangentMaxQCondition(p, v, a, e.air);
   }
 
+  void TangentBreakTime(const TangentScalar& t, const TangentVector& x) const override {
+    modes_.TangentOnBreakTime(t, x);
+  }
+
+  std::string_view BreakTimeOrigin(double b) const override { return modes_.BreakTimeOrigin(b); }
+
   void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) const override {
-    if (name == "stage1_ignition") stage1_ignition_ = t;
+    modes_.TangentOnEvent(name, t, x);
     if (integral_reset_) {
       for (int i = 0; i < 3; ++i) x[kAttitudeIntegralIndex + i] = TangentScalar(0.0);
       integral_reset_ = false;
@@ -426,12 +425,6 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   // solution c0 of the double Evaluate: the residual r(c, x) = c - law(c, x) vanishes there, so
   // dc = -J^-1 dr|c0 with J = dr/dc, the loop's own Newton matrix.
   TangentEvaluation TangentEvaluate(const TangentScalar& t, const TangentVector& x) const {
-    if (modes_.steering() != Steering::kOpenLoop) {
-      throw std::logic_error(
-          "the variational pass covers stage 0 (open-loop steering) only so far; it was asked "
-          "to go on into closed-loop steering at t = " +
-          util::Str(t.a) + " s");
-    }
     Eigen::VectorXd x0(kStateSize);
     for (int i = 0; i < kStateSize; ++i) x0[i] = x[i].a;
     const Evaluation ev = Evaluate(t.a, x0);
@@ -482,17 +475,33 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     const TangentMatrix3 inertia_rate = mp.d_inertia_d_mass * (-engines.flow);
     const TangentAeroLoads aero = TangentAeroLoadsAt(model.aerodynamics, e.air, mp.cg_B);
 
-    // Autopilot inputs (open-loop steering: the command is q_cmd).
-    const TangentMatrix3 R_cmd = TangentRotationMatrix(q_cmd / sqrt(q_cmd.squaredNorm()));
+    // Autopilot inputs.
+    const TangentMatrix3 R_cmd = modes_.TangentCommandAttitude(t, x);
     const TangentMatrix3 Re = R_IB.transpose() * R_cmd;
-    const TangentVector3 attitude_error(0.5 * (Re(2, 1) - Re(1, 2)), 0.5 * (Re(0, 2) - Re(2, 0)),
-                                        0.5 * (Re(1, 0) - Re(0, 1)));
+    TangentVector3 attitude_error(0.5 * (Re(2, 1) - Re(1, 2)), 0.5 * (Re(0, 2) - Re(2, 0)),
+                                  0.5 * (Re(1, 0) - Re(0, 1)));
+    if (modes_.steering() != Steering::kOpenLoop && engines.total_thrust.a > 0.0) {
+      // The trim line (Evaluate): from the thrust-weighted mean thrust point to the cg.
+      TangentVector3 mean_point = Constant3(Eigen::Vector3d::Zero());
+      for (int k = 0; k < engines.values.count; ++k) {
+        mean_point += engines.thrust[static_cast<std::size_t>(k)] *
+                      Constant3(engines.values.engine[static_cast<std::size_t>(k)].point_B);
+      }
+      mean_point /= engines.total_thrust;
+      TangentVector3 trim_line = mp.cg_B - mean_point;
+      trim_line /= sqrt(trim_line.squaredNorm());
+      const TangentVector3 off = trim_line.cross(TangentVector3(Re.col(0)));
+      attitude_error.y() = off.y();
+      attitude_error.z() = off.z();
+    }
     const TangentScalar error_angle = sqrt(attitude_error.squaredNorm());
     const bool error_limited = error_angle.a > kMaxAttitudeError;
     const TangentVector3 error =
         error_limited ? TangentVector3(attitude_error * (kMaxAttitudeError / error_angle))
                       : attitude_error;
-    const TangentVector3 rate_error = w - Re * OpenLoopRate(t);
+    const TangentVector3 rate_error = w - Re * (modes_.steering() == Steering::kOpenLoop
+                                                    ? OpenLoopRate(t)
+                                                    : modes_.TangentGuidedCommandRate(t, R_cmd));
     const gnc::AutopilotPhase phase = PhaseOf(modes_);
     const gnc::AutopilotGains gains = autopilot_.At(phase, t.a);
     const gnc::AutopilotGains slopes = autopilot_.Slope(phase, t.a);
@@ -562,7 +571,10 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     set3(3, R_IB * force_B / m + g);
     set4(kAttitudeIndex, TangentQuaternionRate(q, w, quaternion_gain_));
     set3(kRateIndex, TangentSolveSpd(mp.inertia_B, base_moment + th.moment_B));
-    set4(kCommandQuaternionIndex, TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_));
+    if (modes_.steering() == Steering::kOpenLoop) {
+      set4(kCommandQuaternionIndex,
+           TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_));
+    }
     const TangentVector3 n = lateral(force_B);
     e.xdot[kIntegralIndex] = relief * n[gnc::kPitch] - gnc::kPseudoIntegralLeak * xi0;
     e.xdot[kIntegralIndex + 1] = relief * n[gnc::kYaw] - gnc::kPseudoIntegralLeak * xi1;
@@ -572,13 +584,12 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     return e;
   }
 
-  AscentModes modes_;
+  mutable AscentModes modes_;  // mutable for its jets (the tangent calls are const)
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   double quaternion_gain_;
   double epoch_angle_;
   std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
-  mutable TangentScalar stage1_ignition_;      // [s] time jet of stage I ignition
   mutable bool integral_reset_ = false;        // the last OnEvent zeroed the attitude integral
   const gnc::AutopilotSchedule& autopilot_;
   std::vector<double> autopilot_breaks_;
@@ -631,7 +642,7 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
           "only");
     }
     seeds->Validate(flight.modes().schedule().segments().size(), kStateSize);
-    flight.SetTangentSeeds(seeds->open_loop);
+    flight.SetTangentSeeds(*seeds);
     const double t0 = mission.event(EventId::kGoInertial).time;
     tracker.emplace(options.integrator.tableau, flight, TangentScalar(t0),
                     InitialJets(flight.InitialState(t0), seeds->initial_state));
@@ -665,6 +676,11 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
   if (tracker) {
     tangent->t_end = tracker->t();
     tangent->x_end = tracker->x();
+    for (const auto& e : result.events) {
+      if (const TangentScalar* jet = tracker->EventTime(e.name)) {
+        tangent->event_times.emplace_back(e.name, *jet);
+      }
+    }
   }
   return result;
 }

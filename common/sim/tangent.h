@@ -43,6 +43,11 @@ class TangentSystem {
     (void)b;
     return {};
   }
+  //! After the double OnBreakTime at a break time: held discrete state in jets (guidance).
+  virtual void TangentBreakTime(const TangentScalar& t, const TangentVector& x) const {
+    (void)t;
+    (void)x;
+  }
   //! The jet form of the state jump of event `event` (called after the double OnEvent, so the
   //! system is in the mode after the event; x holds the jets from before the jump). The
   //! default is no jump other than constants (mass jettisons), which leave derivatives alone.

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace titan::sim {
@@ -28,6 +29,16 @@ void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const
                                   " is outside the schedule's " +
                                   std::to_string(schedule_segments) + " segments");
     }
+  }
+  for (const auto& [direction, what] :
+       {std::pair{stage1_aim_radius, "stage1_aim_radius"},
+        std::pair{stage1_aim_radius_rate, "stage1_aim_radius_rate"}}) {
+    if (direction < 0) continue;
+    if (direction >= kTangentWidth || used[static_cast<std::size_t>(direction)]) {
+      throw std::invalid_argument(std::string("TangentSeeds.") + what + ": direction " +
+                                  std::to_string(direction) + " is out of range or seeded twice");
+    }
+    used[static_cast<std::size_t>(direction)] = true;
   }
   if (initial_state.size() != 0 &&
       (initial_state.rows() != state_size || initial_state.cols() != kTangentWidth)) {

@@ -2,12 +2,13 @@
 // A flight with its variational pass (sim/tangent_tracker.h): the seeds it differentiates with
 // respect to, and the jets it returns at the samples the constraints read.
 //
-// So far the pass covers stage 0 (open-loop steering, no closed-loop guidance): it follows the
-// flight from go-inertial to the event `stop_after` (SRM separation by default) and throws
-// std::logic_error if asked to go into closed-loop steering.
+// The pass follows the flight from go-inertial to the event `stop_after` (SRM separation by
+// default; "upper_stage_separation" for the whole flight, through the closed-loop guidance:
+// each guidance cycle's solve in jets, the held parameters carried between cycles).
 
 #include <Eigen/Dense>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/environment/wind_profile.h"
@@ -21,6 +22,8 @@ namespace titan::sim {
 
 struct TangentSeeds {
   std::vector<OpenLoopSeed> open_loop;
+  int stage1_aim_radius = -1;       //!< direction of the stage I aim radius (-1: none)
+  int stage1_aim_radius_rate = -1;  //!< direction of the stage I aim radius rate (-1: none)
   //! dx0/ds: the derivatives of the initial state along the directions (state size x
   //! kTangentWidth), for the columns of the state transition matrix; empty: none.
   Eigen::MatrixXd initial_state;
@@ -46,6 +49,8 @@ struct TangentFlightResult {
   std::vector<TangentSample> samples;
   TangentScalar t_end;  //!< time jet where the pass ended (just after stop_after)
   TangentVector x_end;  //!< state jets there
+  //! Time jets of the events the pass saw fire, in order.
+  std::vector<std::pair<std::string, TangentScalar>> event_times;
 };
 
 //! The 6-DOF flight with its variational pass (the autopilot's algebraic loop differentiated

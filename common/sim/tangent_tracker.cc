@@ -110,14 +110,20 @@ void TangentTracker::OnStep(const StopConditions& stop, const StepRecord& step) 
       TangentVector x_fixed = Step(t_, h, x_);
       for (Eigen::Index i = 0; i < x_fixed.size(); ++i) x_fixed[i].a = (*step.x_end)[i];
       const TangentScalar g_fixed = system_.TangentCondition(condition, t_ + h, x_fixed);
-      // The derivative of the step and of g along h alone (direction 0 of a separate pass).
+      // The derivative of the step and of g along h alone: a pass with h seeded along direction
+      // 0 and the time and state held, less the same pass with h held. The difference takes
+      // out what the system's own jets (seeded controls, held guidance parameters) put on
+      // direction 0.
       TangentVector x_values(x_.size());
       for (Eigen::Index i = 0; i < x_.size(); ++i) x_values[i] = TangentScalar(x_[i].a);
+      const TangentScalar t_value(t_.a);
       const TangentScalar h_seed = TangentScalar::Seed(step.h, 0);
-      TangentVector x_h = Step(TangentScalar(t_.a), h_seed, x_values);
-      for (Eigen::Index i = 0; i < x_h.size(); ++i) x_h[i].a = (*step.x_end)[i];
-      const double dg_dh =
-          system_.TangentCondition(condition, TangentScalar(t_.a) + h_seed, x_h).v[0];
+      TangentVector x_h = Step(t_value, h_seed, x_values);
+      TangentVector x_0 = Step(t_value, h, x_values);
+      for (Eigen::Index i = 0; i < x_h.size(); ++i) x_h[i].a = x_0[i].a = (*step.x_end)[i];
+      const double dg_dh = system_.TangentCondition(condition, t_value + h_seed, x_h).v[0] -
+                           system_.TangentCondition(condition, t_value + h, x_0).v[0];
+      for (Eigen::Index i = 0; i < x_h.size(); ++i) x_h[i].v[0] -= x_0[i].v[0];
       if (!(std::abs(dg_dh) > 0.0) || !std::isfinite(dg_dh)) {
         throw std::runtime_error(
             "TangentTracker: event condition '" + std::string(condition) +
@@ -142,6 +148,13 @@ void TangentTracker::OnEventFired(std::string_view name, double t, const Eigen::
   system_.TangentJump(name, t_, x_);
   AlignValues(x);
   if (name == stop_after_) active_ = false;
+}
+
+void TangentTracker::OnBreakTimeReached(double t, const Eigen::VectorXd& x) {
+  if (!active_) return;
+  t_.a = t;
+  system_.TangentBreakTime(t_, x_);
+  AlignValues(x);
 }
 
 }  // namespace titan::sim

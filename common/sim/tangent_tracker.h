@@ -49,6 +49,7 @@ class TangentTracker final : public SequenceListener {
                         const std::vector<std::string_view>& conditions) override;
   void OnStep(const StopConditions& stop, const StepRecord& step) override;
   void OnEventFired(std::string_view name, double t, const Eigen::VectorXd& x) override;
+  void OnBreakTimeReached(double t, const Eigen::VectorXd& x) override;
 
   //! One Runge-Kutta step in jets from (t, x) with a step-length jet h.
   TangentVector Step(const TangentScalar& t, const TangentScalar& h, const TangentVector& x) const;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/sim/ascent_modes.h"
 #include "common/sim/flight3dof.h"
 #include "common/sim/flight6dof.h"
 #include "tests/unit/sim/bundled_mission.h"
@@ -206,6 +207,132 @@ TEST(TangentFlight, SixDofStageZeroPartialsAgreeInTheSevereWind) {
 
 TEST(TangentFlight, ThreeDofStageZeroPartialsAgreeInTheSevereWind) {
   CheckStageZeroPartials(Model::k3Dof, "severe");
+}
+
+// The whole flight, through the closed-loop guidance: the POI state, the cutoff mass and the
+// cutoff time with respect to six stage 0 controls and the stage I aim (radius, radius rate).
+struct WholeControl {
+  const char* name;
+  int kind;  // 0: schedule parameter (segment, acceleration, axis), 1: aim radius, 2: aim rate
+  std::size_t segment;
+  bool acceleration;
+  int axis;
+  double step;
+};
+
+const std::vector<WholeControl>& WholeControls() {
+  static const std::vector<WholeControl> c{
+      {"pitch_rate_1", 0, 1, false, 1, 1e-6},      {"pitch_acceleration_2", 0, 2, true, 1, 1e-7},
+      {"pitch_rate_4", 0, 4, false, 1, 1e-6},      {"yaw_rate_2", 0, 2, false, 2, 1e-6},
+      {"roll_rate", 0, 0, false, 0, 1e-5},         {"pitch_acceleration_4", 0, 4, true, 1, 1e-7},
+      {"stage1_aim_radius", 1, 0, false, 0, 10.0}, {"stage1_aim_radius_rate", 2, 0, false, 0, 0.1},
+  };
+  return c;
+}
+
+FlightOptions WholePerturbed(const WholeControl& c, double delta) {
+  FlightOptions o;
+  if (c.kind == 0) {
+    o = Perturbed({c.name, c.segment, c.acceleration, c.axis, c.step}, delta);
+  } else {
+    mission::BurnoutAim aim = Titan4().stage1_burnout_aim();
+    (c.kind == 1 ? aim.radius : aim.radius_rate) += delta;
+    o.stage1_aim = aim;
+  }
+  return o;
+}
+
+constexpr int kWholeQuantities = 9;
+const char* kWholeNames[kWholeQuantities] = {"p_x", "p_y",  "p_z",      "v_x",  "v_y",
+                                             "v_z", "mass", "t_cutoff", "t_sep"};
+
+Eigen::VectorXd WholeQuantities(const FlightResult& f) {
+  Eigen::VectorXd q(kWholeQuantities);
+  double t_cut = 0.0, t_sep = 0.0;
+  for (const auto& e : f.events) {
+    if (e.name == "stage2_shutdown") t_cut = e.t;
+    if (e.name == "srm_separation") t_sep = e.t;
+  }
+  q << f.poi.p_I, f.poi.v_I, f.poi.mass, t_cut, t_sep;
+  return q;
+}
+
+void CheckWholeFlightPartials(Model model, const std::string& wind_name) {
+  const auto wind = Wind(wind_name);
+  const char* label = model == Model::k3Dof ? "3-DOF" : "6-DOF";
+  TangentSeeds seeds;
+  seeds.stop_after = "upper_stage_separation";
+  for (std::size_t k = 0; k < WholeControls().size(); ++k) {
+    const WholeControl& c = WholeControls()[k];
+    if (c.kind == 0)
+      seeds.open_loop.push_back({c.segment, c.acceleration, c.axis, static_cast<int>(k)});
+    if (c.kind == 1) seeds.stage1_aim_radius = static_cast<int>(k);
+    if (c.kind == 2) seeds.stage1_aim_radius_rate = static_cast<int>(k);
+  }
+  const TangentFlightResult t =
+      model == Model::k3Dof
+          ? Fly3DofTangent(Titan4(), &wind, FlightOptions{}, seeds)
+          : Fly6DofTangent(Titan4(), &wind, FlightOptions{}, seeds, &testing_support::Autopilot());
+  ASSERT_TRUE(t.flight.completed) << t.flight.message;
+  EXPECT_EQ(t.samples.size(), t.flight.history.size());
+  std::vector<TangentScalar> jets(kWholeQuantities);
+  for (int j = 0; j < 6; ++j) jets[static_cast<std::size_t>(j)] = t.x_end[j];
+  jets[6] = t.x_end[kMassIndex];
+  for (const auto& [name, jet] : t.event_times) {
+    if (name == "stage2_shutdown") jets[7] = jet;
+    if (name == "srm_separation") jets[8] = jet;
+  }
+  int by_relative = 0, by_spread = 0;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < WholeControls().size(); ++k) {
+    const WholeControl& c = WholeControls()[k];
+    std::vector<Eigen::VectorXd> cds;
+    for (double scale : {10.0, 1.0, 0.1}) {
+      const double d = c.step * scale;
+      cds.push_back((WholeQuantities(FlyModel(model, wind, WholePerturbed(c, d))) -
+                     WholeQuantities(FlyModel(model, wind, WholePerturbed(c, -d)))) /
+                    (2 * d));
+    }
+    for (int j = 0; j < kWholeQuantities; ++j) {
+      const double nave = jets[static_cast<std::size_t>(j)].v[static_cast<int>(k)];
+      double best = 1e300, lo = 1e300, hi = -1e300, best_abs = 0.0;
+      for (const auto& cd : cds) {
+        const double abs_diff = std::abs(nave - cd[j]);
+        const double rel = abs_diff == 0.0 ? 0.0 : abs_diff / std::abs(cd[j]);
+        if (rel < best) best = rel, best_abs = abs_diff;
+        lo = std::min(lo, cd[j]);
+        hi = std::max(hi, cd[j]);
+      }
+      std::printf(
+          "[ measure ] %s whole flight d(%s)/d(%s): tangent %+.9e, central %+.9e, best "
+          "relative %.1e, spread %.1e\n",
+          label, kWholeNames[j], c.name, nave, cds[1][j], best, hi - lo);
+      if (best < 1e-5) {
+        ++by_relative;
+        worst = std::max(worst, best);
+      } else {
+        ++by_spread;
+        EXPECT_LT(best_abs, hi - lo) << kWholeNames[j] << " by " << c.name;
+      }
+    }
+  }
+  std::printf(
+      "[ measure ] whole-flight partials, %s %s: %d agree to < 1e-5 relative (worst "
+      "%.1e), %d within the central differences' own spread\n",
+      label, wind_name.c_str(), by_relative, worst, by_spread);
+  EXPECT_GE(by_relative, static_cast<int>(WholeControls().size()) * kWholeQuantities - 4);
+}
+
+TEST(TangentFlight, ThreeDofWholeFlightPartialsAgreeWithCentralDifferences) {
+  CheckWholeFlightPartials(Model::k3Dof, "calm");
+}
+
+TEST(TangentFlight, SixDofWholeFlightPartialsAgreeWithCentralDifferences) {
+  CheckWholeFlightPartials(Model::k6Dof, "calm");
+}
+
+TEST(TangentFlight, SixDofWholeFlightPartialsAgreeInTheSevereWind) {
+  CheckWholeFlightPartials(Model::k6Dof, "severe");
 }
 
 }  // namespace

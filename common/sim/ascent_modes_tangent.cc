@@ -1,0 +1,146 @@
+// The jets of AscentModes' discrete state, for the variational pass (see ascent_modes.h).
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/environment/wgs84.h"
+#include "common/sim/ascent_modes.h"
+#include "common/sim/tangent_models.h"
+
+namespace titan::sim {
+
+namespace {
+
+TangentVector3 Position(const TangentVector& x) {
+  return TangentVector3(x[kPositionIndex], x[kPositionIndex + 1], x[kPositionIndex + 2]);
+}
+TangentVector3 Velocity(const TangentVector& x) {
+  return TangentVector3(x[kVelocityIndex], x[kVelocityIndex + 1], x[kVelocityIndex + 2]);
+}
+TangentVector3 Constant(const Eigen::Vector3d& v) {
+  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
+}
+gnc::TangentStageAim ConstantAim(const gnc::StageAim& aim) {
+  gnc::TangentStageAim out;
+  out.radius = TangentScalar(aim.radius);
+  out.radius_rate = TangentScalar(aim.radius_rate);
+  out.speed = TangentScalar(aim.speed);
+  out.orbit_normal_I = aim.orbit_normal_I;
+  return out;
+}
+
+}  // namespace
+
+void AscentModes::EnableTangent(int radius_direction, int radius_rate_direction) {
+  Tangent t;
+  t.hold_direction = Constant(hold_direction_);
+  t.stage1_aim = ConstantAim(stage1_aim_);
+  t.stage2_aim = ConstantAim(stage2_aim_);
+  if (radius_direction >= 0) t.stage1_aim.radius.v[radius_direction] = 1.0;
+  if (radius_rate_direction >= 0) t.stage1_aim.radius_rate.v[radius_rate_direction] = 1.0;
+  tangent_ = t;
+}
+
+void AscentModes::TangentRunGuidance(const TangentScalar& t, const TangentVector& x) {
+  // The double cycle ran first: it solved this cycle exactly when the held parameters are now
+  // from this time; otherwise (frozen, no solution) they are held, and so are their jets.
+  if (!(held_.valid && held_.t_solve == t.a)) return;
+  const bool stage1 = steering_ == Steering::kStage1;
+  const auto& stage = vehicle_.stage(stage1 ? 0 : 1);
+  const TangentScalar& m = x[kMassIndex];
+  const TangentScalar burnout = stage1 ? tangent_->stage1_ignition + stage.depletion_burn_time()
+                                       : t + (m - Stage2DepletionMass()) / stage.total_flow();
+  const gnc::TangentSteeringSolution r = gnc::SolveSteeringTangent(
+      stage1 ? tangent_->stage1_aim : tangent_->stage2_aim, t, Position(x), Velocity(x),
+      stage.total_thrust_vac(), m, stage.total_flow(), environment::wgs84::kGravitationalParameter,
+      tangent_->held, stage1, burnout, guidance_.options().solver);
+  if (r.status != gnc::SolveStatus::kConverged) {
+    throw std::logic_error("the variational pass's guidance solve did not converge at t = " +
+                           std::to_string(t.a) + " s where the flight's did");
+  }
+  tangent_->held = r.parameters;
+}
+
+void AscentModes::TangentOnEvent(std::string_view name, const TangentScalar& t,
+                                 const TangentVector& x) {
+  if (!tangent_) return;
+  Tangent& j = *tangent_;
+  if (name == "stage1_ignition") j.stage1_ignition = t;
+  if (name == "stage1_guidance_start") {
+    const TangentVector4 q(x[kCommandQuaternionIndex], x[kCommandQuaternionIndex + 1],
+                           x[kCommandQuaternionIndex + 2], x[kCommandQuaternionIndex + 3]);
+    const TangentMatrix3 R = TangentRotationMatrix(q / sqrt(q.squaredNorm()));
+    const TangentVector3 col = R.col(0);
+    j.hold_direction = col / sqrt(col.squaredNorm());
+    TangentRunGuidance(t, x);
+  }
+  if (name == "stage1_shutdown" || name == "stage2_shutdown") {
+    // The direction held is the command just before the event (the held parameters are those
+    // of the steering that ended).
+    if (j.held.valid) j.hold_direction = gnc::TangentThrustDirection(j.held, t);
+    if (name == "stage2_shutdown") j.cutoff_mass = x[kMassIndex];
+  }
+  if (name == "stage2_guidance_start") {
+    j.held = gnc::TangentSteeringParameters{};
+    TangentRunGuidance(t, x);
+  }
+}
+
+void AscentModes::TangentOnBreakTime(const TangentScalar& t, const TangentVector& x) {
+  if (!tangent_) return;
+  if (steering_ == Steering::kStage1 || steering_ == Steering::kStage2) TangentRunGuidance(t, x);
+}
+
+TangentMatrix3 AscentModes::TangentCommandAttitude(const TangentScalar& t,
+                                                   const TangentVector& x) const {
+  if (steering_ == Steering::kOpenLoop) {
+    const TangentVector4 q(x[kCommandQuaternionIndex], x[kCommandQuaternionIndex + 1],
+                           x[kCommandQuaternionIndex + 2], x[kCommandQuaternionIndex + 3]);
+    return TangentRotationMatrix(q / sqrt(q.squaredNorm()));
+  }
+  TangentVector3 x_B = tangent_->hold_direction;
+  if (steering_ != Steering::kHold && held_.valid) {
+    x_B = gnc::TangentThrustDirection(tangent_->held, t);
+  }
+  const TangentVector3 p = Position(x);
+  const TangentVector3 down = -p / sqrt(p.squaredNorm());
+  TangentVector3 z_B = down - down.dot(x_B) * x_B;
+  z_B /= sqrt(z_B.squaredNorm());
+  TangentMatrix3 R;
+  R.col(0) = x_B;
+  R.col(1) = z_B.cross(x_B);
+  R.col(2) = z_B;
+  return R;
+}
+
+TangentVector3 AscentModes::TangentGuidedCommandRate(const TangentScalar& t,
+                                                     const TangentMatrix3& R_cmd) const {
+  if (steering_ == Steering::kHold || !held_.valid) return Constant(Eigen::Vector3d::Zero());
+  constexpr double kDt = 1e-3;  // [s], as CommandRate
+  const TangentVector3 u = gnc::TangentThrustDirection(tangent_->held, t);
+  const TangentVector3 u_dot = (gnc::TangentThrustDirection(tangent_->held, t + kDt) -
+                                gnc::TangentThrustDirection(tangent_->held, t - kDt)) /
+                               (2.0 * kDt);
+  return R_cmd.transpose() * u.cross(u_dot);
+}
+
+std::string_view AscentModes::BreakTimeOrigin(double b) const {
+  if (steering_ != Steering::kStage1 && steering_ != Steering::kStage2) return {};
+  const double k = (b - first_cycle_) / guidance_.options().cycle_period;
+  if (!(k > 0.0) || std::abs(k - std::round(k)) > 1e-9 * std::max(1.0, k)) return {};
+  return steering_ == Steering::kStage1 ? "stage1_guidance_start" : "stage2_guidance_start";
+}
+
+TangentScalar AscentModes::TangentStateCondition(std::string_view name, const TangentScalar& t,
+                                                 const TangentVector& x) const {
+  if (name == "stage1_propellant") {
+    return vehicle_.stage(0).depletable_propellant() -
+           vehicle_.stage(0).total_flow() * (t - tangent_->stage1_ignition);
+  }
+  if (name == "stage2_propellant") return x[kMassIndex] - Stage2DepletionMass();
+  const TangentVector3 v = Velocity(x);
+  return sqrt(v.squaredNorm()) - tangent_->stage2_aim.speed;
+}
+
+}  // namespace titan::sim
