@@ -64,10 +64,11 @@ void BM_JacobianCentral(benchmark::State& state) {
 }
 BENCHMARK(BM_JacobianCentral)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The stage 0 block of the Jacobian (12 stage 0 controls, 4 stage 0 constraints) by the
-// variational pass: two passes of 8 directions, run one after the other (1) or on two threads
-// (2). Compare with BM_JacobianCentral, which computes every column (30 trajectories).
-void BM_NaveStageZero6Dof(benchmark::State& state) {
+// The Jacobian and gradient by the variational pass (every constraint and the margin against
+// the 14 controls it covers: the stage 0 rates and the stage I aim): two passes of 8 directions
+// over the whole flight, one after the other (1) or on two threads (2). Compare with
+// BM_JacobianCentral (all 15 columns, 30 trajectories).
+void BM_Nave6Dof(benchmark::State& state) {
   const Setup& s = Shared();
   const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
                                       &s.autopilot);
@@ -83,13 +84,13 @@ void BM_NaveStageZero6Dof(benchmark::State& state) {
   }
   int passes = 0;
   for (auto _ : state) {
-    const auto p = tg::StageZeroNavePartials(problem, x, parallel);
+    const auto p = tg::ComputeNavePartials(problem, x, parallel);
     passes = p.passes;
     benchmark::DoNotOptimize(p.jacobian.data());
   }
   state.counters["passes"] = passes;
 }
-BENCHMARK(BM_NaveStageZero6Dof)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Nave6Dof)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Optimize6DofSevereCentral(benchmark::State& state) {
   const Setup& s = Shared();

@@ -1,6 +1,6 @@
-// titan-top partials: the NAVE partials of the mission's stage 0 constraints with respect to
-// its stage 0 controls (the variational pass of the flight), beside central differences of the
-// same problem at a sweep of steps, with their agreement and the cost of each.
+// titan-top partials: the NAVE partials of the mission's constraints and margin with respect to
+// its controls (the variational pass of the flight), beside central differences of the same
+// problem at a sweep of steps, with their agreement and the cost of each.
 
 #include <chrono>
 #include <cmath>
@@ -50,6 +50,11 @@ std::vector<double> ParseSteps(const std::string& text) {
   return steps;
 }
 
+// A check row's name: the constraint's, or "margin" for the objective.
+std::string RowName(const targeting::TargetingSpec& spec, std::size_t row) {
+  return row < spec.constraints.size() ? spec.constraints[row].name : "margin";
+}
+
 }  // namespace
 
 int RunPartials(int argc, const char* const* argv) {
@@ -66,10 +71,10 @@ int RunPartials(int argc, const char* const* argv) {
   const util::CommandLine cl(argc, argv, 2, specs);
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top partials [OPTIONS]\n\n"
-                 "NAVE partials of the stage 0 constraints (max q, q-alpha, q-beta, alpha at SRM\n"
-                 "separation) with respect to the stage 0 controls, from the variational pass of\n"
-                 "the flight at the mission's controls, beside central differences. Exit 1 if an\n"
-                 "entry disagrees.\n\n"
+                 "NAVE partials of the constraints and the margin with respect to the controls\n"
+                 "(the stage 0 rates and the stage I aim; the stage II cutoff control is not\n"
+                 "covered yet), from the variational pass of the whole flight at the mission's\n"
+                 "controls, beside central differences. Exit 1 if an entry disagrees.\n\n"
               << cl.OptionsHelp();
     return 0;
   }
@@ -104,13 +109,13 @@ int RunPartials(int argc, const char* const* argv) {
     };
   }
   auto start = std::chrono::steady_clock::now();
-  const targeting::NavePartials nave = targeting::StageZeroNavePartials(problem, x, parallel);
+  const targeting::NavePartials nave = targeting::ComputeNavePartials(problem, x, parallel);
   const double nave_s = Since(start);
   start = std::chrono::steady_clock::now();
   const targeting::PartialCheck check = targeting::CheckNavePartials(problem, x, nave, steps, base);
   const double central_s = Since(start);
-  const int disagree =
-      static_cast<int>(check.entries.size()) - check.within_relative - check.within_spread;
+  const int disagree = static_cast<int>(check.entries.size()) - check.within_relative -
+                       check.within_spread - check.within_loose;
 
   if (cl.Has("json")) {
     util::Json j = util::Json::Object();
@@ -126,12 +131,14 @@ int RunPartials(int argc, const char* const* argv) {
     j["entries"] = static_cast<double>(check.entries.size());
     j["within_relative"] = check.within_relative;
     j["within_spread"] = check.within_spread;
+    j["within_loose"] = check.within_loose;
+    j["worst_loose"] = check.worst_loose;
     j["disagree"] = disagree;
     j["worst_relative"] = check.worst_relative;
     util::Json rows = util::Json::Array();
     for (const auto& e : check.entries) {
       util::Json r = util::Json::Object();
-      r["constraint"] = spec.constraints[e.constraint].name;
+      r["constraint"] = RowName(spec, e.constraint);
       r["control"] = spec.controls[e.control].name;
       r["nave"] = e.nave;
       util::Json c = util::Json::Array();
@@ -140,27 +147,31 @@ int RunPartials(int argc, const char* const* argv) {
       r["best_relative"] = NumberOrNull(e.best_relative);
       r["spread"] = e.spread;
       r["agrees"] = e.agrees;
+      r["agrees_loosely"] = e.agrees_loosely;
       rows.push_back(std::move(r));
     }
     j["rows"] = std::move(rows);
     std::cout << j.Dump() << "\n";
   } else {
-    std::printf("Mission %s, wind %s, %s: stage 0 NAVE partials against central differences\n",
+    std::printf("Mission %s, wind %s, %s: NAVE partials against central differences\n",
                 inputs.mission.name().c_str(), inputs.wind_file.c_str(), model_name.c_str());
-    std::printf("(SI units: Pa, Pa rad, rad per rad/s or rad/s^2)\n\n");
+    std::printf(
+        "(SI units of the constraint, and kg for the margin, per SI unit of the control)\n\n");
     std::printf("%-24s %-22s %16s %16s %10s %10s\n", "constraint", "control", "NAVE", "central",
                 "best rel", "spread");
     for (const auto& e : check.entries) {
       std::printf("%-24s %-22s %+16.9e %+16.9e %10.1e %10.1e%s\n",
-                  spec.constraints[e.constraint].name.c_str(),
-                  spec.controls[e.control].name.c_str(), e.nave, e.central[e.central.size() / 2],
-                  e.best_relative, e.spread, e.agrees ? "" : "  DISAGREES");
+                  RowName(spec, e.constraint).c_str(), spec.controls[e.control].name.c_str(),
+                  e.nave, e.central[e.central.size() / 2], e.best_relative, e.spread,
+                  e.agrees ? "" : (e.agrees_loosely ? "  (within 5e-3 only)" : "  DISAGREES"));
     }
     std::printf(
         "\n%zu entries: %d within %.0e relative of central differences (worst %.1e), %d within "
-        "the differences' spread over the steps, %d disagree\n",
+        "the differences' spread over the steps, %d within %.0e only (worst %.1e), %d "
+        "disagree\n",
         check.entries.size(), check.within_relative, targeting::PartialCheck::kAgreement,
-        check.worst_relative, check.within_spread, disagree);
+        check.worst_relative, check.within_spread, check.within_loose,
+        targeting::PartialCheck::kLooseAgreement, check.worst_loose, disagree);
     std::printf("NAVE: %d passes in %.3f s; central differences: %d trajectories in %.3f s\n",
                 nave.passes, nave_s, check.evaluations, central_s);
   }

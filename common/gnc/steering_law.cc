@@ -157,10 +157,13 @@ SolveOutcome<S> Stop(SolveStatus status, int iterations, const Vec3<S>& r_f, con
 // The solve of SolveSteering (see there) on scalar S: double, or jets for its derivatives. Every
 // branch is decided on values, so jets iterate exactly as doubles do and their derivatives are
 // those of the iteration as executed.
+// extra_iterations: iterations taken after convergence (the jets' derivatives converge to the
+// fixed point's, the implicit-function derivative, while the values move within the tolerance).
 template <typename S>
 SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>& v0, double ve,
                           const S& tau, const S& t_available, double mu, bool speed_aim,
-                          const SteeringSolverOptions& options) {
+                          const SteeringSolverOptions& options, int extra_iterations = 0) {
+  int converged_at = 0;
   using std::abs;
   using std::expm1;
   using std::sqrt;
@@ -186,7 +189,7 @@ SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>&
   }
 
   bool propellant_limited = false;  // the last iterate needed more burn than available
-  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+  for (int iteration = 1; iteration <= options.max_iterations + extra_iterations; ++iteration) {
     // Time to go: the burn to depletion is fixed; a speed aim burns for the ideal velocity gain
     // (here from the previous iterate, limited to the burn available; checked again below).
     S t_go = t_available;
@@ -282,10 +285,12 @@ SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>&
                            std::abs(radius_rate_miss) <= options.velocity_tolerance &&
                            std::abs(speed_miss) <= options.velocity_tolerance &&
                            std::abs(plane_velocity_miss) <= options.velocity_tolerance;
-    if (converged) {
+    if (converged && converged_at == 0) converged_at = iteration;
+    if (converged_at == 0 && iteration == options.max_iterations) break;
+    if (converged_at > 0 && iteration >= converged_at + extra_iterations) {
       SolveOutcome<S> out;
       out.status = SolveStatus::kConverged;
-      out.iterations = iteration;
+      out.iterations = converged_at;
       out.lambda = lambda;
       out.lambda_dot = lambda_dot;
       out.k = k;
@@ -501,9 +506,32 @@ TangentSteeringSolution SolveSteeringTangent(
                          options);
   const SteeringJet tau = mass / mass_flow;
   const AimOf<SteeringJet> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
-  const SolveOutcome<SteeringJet> r =
+  // Beyond convergence, the jets iterate on until their derivatives are the fixed point's (the
+  // implicit-function derivative of the solve, which is what the flight's partials see: the
+  // iteration count itself is a step function of the state); the values are then set back to
+  // the double solve's, which the flight flies.
+  constexpr int kDerivativeIterations = 12;
+  SolveOutcome<SteeringJet> r =
       SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
-                !burn_to_depletion, options);
+                !burn_to_depletion, options, kDerivativeIterations);
+  const SolveOutcome<double> d =
+      SolveCore(AimOf<double>{aim.radius.a, aim.radius_rate.a, aim.speed.a, aim.orbit_normal_I},
+                Values(p_I), Values(v_I), performance.ExhaustVelocity(), tau.a,
+                burnout_time.a - t.a, mu, !burn_to_depletion, options);
+  if (r.status != d.status) {
+    // The extra iterations met a stop of their own: the derivatives of the iteration as
+    // executed instead.
+    r = SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
+                  !burn_to_depletion, options);
+  }
+  if (d.status == SolveStatus::kConverged) {
+    for (int i = 0; i < 3; ++i) {
+      r.lambda[i].a = d.lambda[i];
+      r.lambda_dot[i].a = d.lambda_dot[i];
+    }
+    r.k.a = d.k;
+    r.t_go.a = d.t_go;
+  }
   TangentSteeringSolution solution;
   solution.status = r.status;
   solution.iterations = r.iterations;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/math/orbital_elements.h"
+#include "common/sim/ascent_modes.h"
 #include "common/sim/flight6dof.h"
 #include "common/sim/tangent_flight.h"
 
@@ -39,9 +41,38 @@ bool ScheduleParameter(const ControlDefinition& c, sim::OpenLoopSeed* seed) {
   }
 }
 
+// The stage I aim controls: 1 radius, 2 radius rate, 0 not an aim control.
+int AimControl(const ControlDefinition& c) {
+  if (c.quantity == ControlQuantity::kStage1AimRadius) return 1;
+  if (c.quantity == ControlQuantity::kStage1AimRadiusRate) return 2;
+  return 0;
+}
+
 bool StageZeroConstraint(ConstraintQuantity q) {
   return q == ConstraintQuantity::kMaxDynamicPressure || q == ConstraintQuantity::kQAlpha ||
          q == ConstraintQuantity::kQBeta || q == ConstraintQuantity::kAlphaAtSeparation;
+}
+
+// The POI rows in jets: the semi-major axis from the state's jets, the plane and e cos/sin of
+// the argument of perigee through OrbitConstraintJacobian.
+TangentScalar PoiJet(ConstraintQuantity q, const sim::TangentVector& x) {
+  using sim::TangentVector3;
+  const TangentVector3 p(x[0], x[1], x[2]);
+  const TangentVector3 v(x[3], x[4], x[5]);
+  if (q == ConstraintQuantity::kSemiMajorAxis) {
+    const double mu = math::CentralBody{}.mu;
+    return 1.0 / (2.0 / sqrt(p.squaredNorm()) - v.squaredNorm() / mu);
+  }
+  const Eigen::Vector3d p0(p.x().a, p.y().a, p.z().a), v0(v.x().a, v.y().a, v.z().a);
+  const math::OrbitConstraints values = math::OrbitConstraintValues(p0, v0);
+  const math::OrbitConstraintJacobianMatrix J = math::OrbitConstraintJacobian(p0, v0);
+  int row = math::kConstraintInclination;
+  if (q == ConstraintQuantity::kNode) row = math::kConstraintNode;
+  if (q == ConstraintQuantity::kECosArgPerigee) row = math::kConstraintECosArgPerigee;
+  if (q == ConstraintQuantity::kESinArgPerigee) row = math::kConstraintESinArgPerigee;
+  TangentScalar out(values[row]);
+  for (int k = 0; k < 6; ++k) out.v += J(row, k) * x[k].v;
+  return out;
 }
 
 // ConstraintValues' Kreisselmeier-Steinhauser bound in jets.
@@ -107,6 +138,7 @@ std::vector<TangentScalar> ConstraintJets(const TargetingSpec& spec,
         }
         break;
       default:
+        out[k] = PoiJet(d.quantity, t.x_end);
         break;
     }
   }
@@ -115,8 +147,8 @@ std::vector<TangentScalar> ConstraintJets(const TargetingSpec& spec,
 
 }  // namespace
 
-NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
-                                   const FiniteDifferenceOptions::ParallelFor& parallel_for) {
+NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
+                                 const FiniteDifferenceOptions::ParallelFor& parallel_for) {
   const TargetingSpec& spec = problem.spec();
   const auto n = static_cast<Eigen::Index>(spec.controls.size());
   const auto m = static_cast<Eigen::Index>(spec.constraints.size());
@@ -128,19 +160,22 @@ NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen
   out.jacobian = Eigen::MatrixXd::Constant(m, n, std::numeric_limits<double>::quiet_NaN());
   out.control_covered.assign(spec.controls.size(), false);
   out.constraint_covered.assign(spec.constraints.size(), false);
-  std::vector<sim::OpenLoopSeed> seeds;  // per covered control, direction set per pass
+  // Per covered control: its schedule seed (aim 0) or its aim kind (1, 2); directions per pass.
+  std::vector<sim::OpenLoopSeed> seeds;
+  std::vector<int> aims;
   std::vector<Eigen::Index> columns;
   for (Eigen::Index j = 0; j < n; ++j) {
+    const ControlDefinition& c = spec.controls[static_cast<std::size_t>(j)];
     sim::OpenLoopSeed seed;
-    if (ScheduleParameter(spec.controls[static_cast<std::size_t>(j)], &seed)) {
+    const int aim = AimControl(c);
+    if (aim != 0 || ScheduleParameter(c, &seed)) {
       seeds.push_back(seed);
+      aims.push_back(aim);
       columns.push_back(j);
       out.control_covered[static_cast<std::size_t>(j)] = true;
     }
   }
-  for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
-    out.constraint_covered[k] = StageZeroConstraint(spec.constraints[k].quantity);
-  }
+  out.jacobian_objective = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   const int passes =
       std::max(1, static_cast<int>((seeds.size() + kTangentWidth - 1) / kTangentWidth));
   out.passes = passes;
@@ -150,11 +185,19 @@ NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen
   const auto pass = [&](int p) {
     try {
       sim::TangentSeeds s;
+      s.stop_after = "upper_stage_separation";
       for (std::size_t i = static_cast<std::size_t>(p) * kTangentWidth;
            i < std::min(seeds.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
-        sim::OpenLoopSeed seed = seeds[i];
-        seed.direction = static_cast<int>(i % kTangentWidth);
-        s.open_loop.push_back(seed);
+        const int direction = static_cast<int>(i % kTangentWidth);
+        if (aims[i] == 1) {
+          s.stage1_aim_radius = direction;
+        } else if (aims[i] == 2) {
+          s.stage1_aim_radius_rate = direction;
+        } else {
+          sim::OpenLoopSeed seed = seeds[i];
+          seed.direction = direction;
+          s.open_loop.push_back(seed);
+        }
       }
       results[static_cast<std::size_t>(p)] =
           problem.model() == FlightModel::k6Dof
@@ -173,7 +216,17 @@ NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  out.constraints = ConstraintValues(spec, problem.mission(), results.front().flight);
+  const sim::FlightResult& flight = results.front().flight;
+  out.constraints = ConstraintValues(spec, problem.mission(), flight);
+  out.objective = flight.margin;
+  // A flight that missed its cutoff (starved, no guidance solution) has a margin with the
+  // shortfall term and an end state that is not the POI: its POI rows and objective are left
+  // out.
+  const bool complete = flight.completed && flight.cutoff_mass > 0.0;
+  for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+    out.constraint_covered[k] = StageZeroConstraint(spec.constraints[k].quantity) || complete;
+  }
+  out.objective_covered = complete;
   for (int p = 0; p < passes; ++p) {
     const std::vector<TangentScalar> jets =
         ConstraintJets(spec, problem.mission(), results[static_cast<std::size_t>(p)]);
@@ -183,6 +236,12 @@ NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen
         if (!out.constraint_covered[static_cast<std::size_t>(r)]) continue;
         out.jacobian(r, columns[i]) =
             jets[static_cast<std::size_t>(r)].v[static_cast<int>(i % kTangentWidth)];
+      }
+      if (complete) {
+        // margin = cutoff mass - burnout mass; the mass at the end is the cutoff mass.
+        out.jacobian_objective[columns[i]] = results[static_cast<std::size_t>(p)]
+                                                 .x_end[sim::kMassIndex]
+                                                 .v[static_cast<int>(i % kTangentWidth)];
       }
     }
   }
@@ -206,16 +265,22 @@ PartialCheck CheckNavePartials(const TrajectoryProblem& problem, const Eigen::Ve
     const FiniteDifferenceResult r = FiniteDifferenceJacobian(problem, x, at_x, o);
     if (!r.ok) throw std::runtime_error("NAVE check: central differences: " + r.message);
     check.evaluations += r.evaluations;
-    central.push_back(r.d_constraints);
+    // The objective's gradient as one more row.
+    Eigen::MatrixXd rows(r.d_constraints.rows() + 1, r.d_constraints.cols());
+    rows << r.d_constraints, r.d_objective.transpose();
+    central.push_back(std::move(rows));
   }
   const auto& spec = problem.spec();
-  for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
+  const std::size_t m = spec.constraints.size();
+  for (std::size_t i = 0; i <= m; ++i) {
     for (std::size_t j = 0; j < spec.controls.size(); ++j) {
-      if (!nave.constraint_covered[i] || !nave.control_covered[j]) continue;
+      const bool covered = i == m ? nave.objective_covered : nave.constraint_covered[i];
+      if (!covered || !nave.control_covered[j]) continue;
       PartialCheckEntry e;
       e.constraint = i;
       e.control = j;
-      e.nave = nave.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      e.nave = i == m ? nave.jacobian_objective[static_cast<Eigen::Index>(j)]
+                      : nave.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
       e.best_relative = std::numeric_limits<double>::infinity();
       double lo = std::numeric_limits<double>::infinity();
       double hi = -lo;
@@ -239,6 +304,10 @@ PartialCheck CheckNavePartials(const TrajectoryProblem& problem, const Eigen::Ve
       } else if (e.best_absolute < e.spread) {
         e.agrees = true;
         ++check.within_spread;
+      } else if (e.best_relative < PartialCheck::kLooseAgreement) {
+        e.agrees_loosely = true;
+        ++check.within_loose;
+        check.worst_loose = std::max(check.worst_loose, e.best_relative);
       }
       check.entries.push_back(std::move(e));
     }

@@ -3,13 +3,12 @@
 // the flight (sim/tangent_flight.h), the exact derivative of the discrete RKL3 map, instead of
 // 2n + 1 flights of finite differences.
 //
-// Coverage so far: stage 0. The controls covered are the stage 0 rate schedule's (roll rate,
-// segment pitch and yaw rates and accelerations); the constraints covered are those stage 0
-// decides: max dynamic pressure (at its largest step-end sample, the max-q event's located
-// state), the q-alpha and q-beta aggregates over load relief (ConstraintValues' KS form, in
-// jets), and alpha at SRM separation. Every other entry (the aim-point and cutoff controls,
-// the park-orbit rows, the objective) is left NaN and marked not covered: they need the
-// partials through closed-loop guidance.
+// Coverage: every constraint (stage 0's max q, q-alpha and q-beta aggregates and alpha at SRM
+// separation; the park-orbit rows at POI) and the objective (the margin, through the cutoff
+// mass), with respect to the stage 0 rate controls and the stage I aim (radius, radius rate):
+// the variational pass follows the whole flight through the closed-loop guidance. Not covered
+// yet (NaN, marked): the stage II cutoff-true-anomaly control (the aim's jets along the orbit),
+// and the POI rows and objective of a flight that missed its cutoff.
 
 #include <Eigen/Dense>
 #include <cstddef>
@@ -21,24 +20,27 @@
 namespace titan::targeting {
 
 struct NavePartials {
-  Eigen::VectorXd constraints;           //!< every constraint's value at x (spec order, SI)
-  Eigen::MatrixXd jacobian;              //!< d constraint_i / d control_j (SI); NaN if not covered
+  Eigen::VectorXd constraints;         //!< every constraint's value at x (spec order, SI)
+  Eigen::MatrixXd jacobian;            //!< d constraint_i / d control_j (SI); NaN if not covered
+  double objective = 0.0;              //!< the margin at x [kg]
+  Eigen::VectorXd jacobian_objective;  //!< d margin / d control_j [kg / SI]; NaN if not covered
+  bool objective_covered = false;
   std::vector<bool> control_covered;     //!< per control
   std::vector<bool> constraint_covered;  //!< per constraint
   int passes = 0;                        //!< flights with a variational pass
 };
 
-//! The NAVE partials of the problem's stage 0 constraints at controls x (SI, spec order), one
-//! variational pass per sim::kTangentWidth covered controls, the passes run through
-//! parallel_for if given (FiniteDifferenceOptions::ParallelFor; else one after another).
-//! Throws std::invalid_argument for an x of the wrong size, std::runtime_error if a flight does
-//! not complete stage 0.
-NavePartials StageZeroNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
-                                   const FiniteDifferenceOptions::ParallelFor& parallel_for = {});
+//! The NAVE partials of the problem at controls x (SI, spec order), one variational pass of the
+//! whole flight per sim::kTangentWidth covered controls, the passes run through parallel_for if
+//! given (FiniteDifferenceOptions::ParallelFor; else one after another). Throws
+//! std::invalid_argument for an x of the wrong size, std::runtime_error if a flight does not
+//! complete stage 0.
+NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
+                                 const FiniteDifferenceOptions::ParallelFor& parallel_for = {});
 
 //! One covered entry of a NAVE-against-central-differences check.
 struct PartialCheckEntry {
-  std::size_t constraint = 0;   //!< spec index
+  std::size_t constraint = 0;   //!< spec index; spec.constraints.size() for the objective
   std::size_t control = 0;      //!< spec index
   double nave = 0.0;            //!< NAVE partial (SI)
   std::vector<double> central;  //!< central differences, one per step of the sweep (SI)
@@ -48,19 +50,26 @@ struct PartialCheckEntry {
   //! best_relative < kAgreement, or (the central differences noise-limited) best_absolute
   //! within their spread
   bool agrees = false;
+  //! not `agrees`, but best_relative < kLooseAgreement: reported apart, never in the headline
+  bool agrees_loosely = false;
 };
 
 struct PartialCheck {
   static constexpr double kAgreement = 1e-5;  //!< relative agreement asked for
-  std::vector<double> relative_steps;         //!< the sweep (FiniteDifferenceOptions steps)
-  std::vector<PartialCheckEntry> entries;     //!< every covered entry
-  int within_relative = 0;                    //!< entries with best_relative < kAgreement
-  int within_spread = 0;                      //!< the others that agree within the spread
-  double worst_relative = 0.0;                //!< largest best_relative among within_relative
-  int evaluations = 0;                        //!< trajectories of the central differences
+  //! The looser agreement of the entries reported apart (PartialCheckEntry::agrees_loosely).
+  static constexpr double kLooseAgreement = 5e-3;
+  std::vector<double> relative_steps;      //!< the sweep (FiniteDifferenceOptions steps)
+  std::vector<PartialCheckEntry> entries;  //!< every covered entry
+  int within_relative = 0;                 //!< entries with best_relative < kAgreement
+  int within_spread = 0;                   //!< the others that agree within the spread
+  int within_loose = 0;                    //!< the others within kLooseAgreement (reported apart)
+  double worst_loose = 0.0;                //!< largest best_relative among within_loose
+  double worst_relative = 0.0;             //!< largest best_relative among within_relative
+  int evaluations = 0;                     //!< trajectories of the central differences
 };
 
-//! Checks `nave` (StageZeroNavePartials at x) against central differences of the same problem
+//! Checks `nave` (ComputeNavePartials at x), the objective's row as the last constraint index
+//! (spec.constraints.size()), against central differences of the same problem
 //! at each relative step (FiniteDifferenceOptions::relative_step, each in (0, 0.1]; `base`
 //! gives the threads and executor). Throws std::invalid_argument for a bad step and
 //! std::runtime_error if a difference evaluation fails.

@@ -310,8 +310,8 @@ L = ["# Validation and calibration against the paper", "",
      "Written by `titan-top dossier` (through `tests/validation/make_validation_md.py`) from `titan-top simulate --json`",
      "(calm wind at 0.5 s and 0.04 s, and the bundled severe wind). The calibration is made on the",
      "3-DOF flight (issue of the mission data); the 6-DOF flight (the default) flies the same",
-     "controls. Table 6 below runs the optimiser; the NAVE partials cover stage 0 so far (their",
-     "section below), so Table 6 has no NAVE row yet.", ""]
+     "controls. Table 6 below runs the optimiser with finite differences; the NAVE partials (their",
+     "section below) are not yet driving the optimiser, so Table 6 has no NAVE row yet.", ""]
 if args.quick:
     L += ["**Quick run** (`--quick`): Table 6 with at most %d iterations per optimisation, so its"
           % max_iterations,
@@ -381,30 +381,37 @@ nave_runs = [("6-DOF", "calm", partials("6dof", "data/winds/calm.csv")),
              ("3-DOF", "calm", partials("3dof", "data/winds/calm.csv"))]
 L += ["", "## NAVE partials against central differences (check)", "",
       "`titan-top partials`: the variational pass (forward-mode jets through the same RKL3 stages,",
-      "the exact derivative of the discrete map, event times through their implicit derivative)",
-      "so far covers stage 0: the partials of max q, the q-alpha and q-beta aggregates and alpha at",
-      "SRM separation with respect to the 12 stage 0 rate controls, at the mission's controls. Each",
-      "entry is compared with central differences of the same problem at relative steps 0.1, 0.01",
-      "and 0.001 of the control's scale; it agrees when its best relative difference is below 1e-5,",
-      "or, where the differences are noise-limited (tiny cross partials), when it lies within their",
-      "spread over the steps. The POI rows, the objective and the aim-point controls need the",
-      "partials through closed-loop guidance and are not yet available.", "",
-      "| flight | wind | entries | within 1e-5 relative | worst relative | within the spread | disagree | NAVE (2 passes), s | central differences (trajectories), s |",
-      "|---|---|---|---|---|---|---|---|---|"]
+      "the exact derivative of the discrete map; event times through their implicit derivative;",
+      "each guidance cycle's solve through the implicit derivative of its fixed point) follows the",
+      "whole flight. At the mission's controls it gives the partials of every constraint and of the",
+      "margin with respect to the 12 stage 0 rate controls and the stage I aim (radius, radius",
+      "rate); the stage II cutoff-true-anomaly column is not covered yet. Each entry is compared",
+      "with central differences of the same problem at relative steps 0.1, 0.01 and 0.001 of the",
+      "control's scale: it agrees when its best relative difference is below 1e-5, or, where the",
+      "differences are noise-limited (tiny cross partials, the guidance's own convergence",
+      "tolerance), when it lies within their spread over the steps. The park-orbit rows are",
+      "near-cancellations (the guidance steers the orbit onto its target, so the semi-major axis's",
+      "partials are about 1e-5 of the position and velocity terms they are made of); the entries",
+      "of those rows that meet neither test but agree to 5e-3 are counted apart in the last column,",
+      "never in the headline figures.", "",
+      "| flight | wind | entries | within 1e-5 relative | worst relative | within the spread | disagree | NAVE (2 passes), s | central differences (trajectories), s | park-orbit rows within 5e-3 only (worst) |",
+      "|---|---|---|---|---|---|---|---|---|---|"]
 for label, wind, p in nave_runs:
-    L.append("| %s | %s | %d | %d | %.1e | %d | %d | %.3f | %.3f (%d) |" % (
+    L.append("| %s | %s | %d | %d | %.1e | %d | %d | %.3f | %.3f (%d) | %d (%.1e) |" % (
         label, wind, p["entries"], p["within_relative"], p["worst_relative"], p["within_spread"],
-        p["disagree"], p["nave_s"], p["central_s"], p["central_trajectories"]))
+        p["disagree"], p["nave_s"], p["central_s"], p["central_trajectories"],
+        p["within_loose"], p["worst_loose"]))
 spread_rows = [(label, wind, r) for label, wind, p in nave_runs for r in p["rows"]
                if r["best_relative"] is None or r["best_relative"] >= 1e-5]
 if spread_rows:
-    L += ["", "The entries that agree only within the spread of the central differences:", "",
-          "| flight | wind | constraint | control | NAVE | central (0.1, 0.01, 0.001) | agrees |",
+    L += ["", "The entries that agree only within the spread of the central differences, or to 5e-3:", "",
+          "| flight | wind | row | control | NAVE | central (0.1, 0.01, 0.001) | agrees |",
           "|---|---|---|---|---|---|---|"]
     for label, wind, r in spread_rows:
         L.append("| %s | %s | %s | %s | %.6g | %s | %s |" % (
             label, wind, r["constraint"], r["control"], r["nave"],
-            ", ".join("%.6g" % v for v in r["central"]), "yes" if r["agrees"] else "**no**"))
+            ", ".join("%.6g" % v for v in r["central"]),
+            "yes" if r["agrees"] else ("to 5e-3" if r["agrees_loosely"] else "**no**")))
 L += ["", "Timings are wall-clock on the machine that wrote this file (2 threads); the benchmark",
       "figures are in docs/benchmarks.md."]
 L += [
