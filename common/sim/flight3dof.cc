@@ -40,15 +40,6 @@ struct Evaluation {
   double weight = 0.0;        // [N] local gravity times mass
 };
 
-// The equations of motion at one (t, x) in jets (the part the tangent pass reads).
-struct TangentEvaluation {
-  TangentVector xdot;
-  TangentAirData air;
-  TangentScalar thrust;        // [N]
-  TangentScalar sensed_axial;  // [m/s^2]
-  TangentScalar weight;        // [N]
-};
-
 class Flight3Dof final : public HybridSystem, public TangentSystem {
  public:
   Flight3Dof(const mission::Mission& mission, const env::WindProfile* wind,
@@ -166,18 +157,8 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
                                  const TangentVector& x) const override {
     if (modes_.IsStateCondition(name)) return modes_.TangentStateCondition(name, t, x);
-    const TangentEvaluation e = TangentEvaluate(t, x);
-    if (name == "liftoff") return e.thrust - e.weight;
-    if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
-    if (name == "heating") {
-      const TangentScalar& V = e.air.airspeed;
-      return 0.5 * e.air.density * V * V * V - heating_threshold_;
-    }
-    if (name == "ground") return e.air.height + 10.0;
-    const TangentVector3 p(x[0], x[1], x[2]);
-    const TangentVector3 v(x[3], x[4], x[5]);
-    const TangentVector3 a(e.xdot[3], e.xdot[4], e.xdot[5]);
-    return TangentMaxQCondition(p, v, a, e.air);
+    return TangentFlightCondition(name, x, TangentEvaluate(t, x), staging_threshold_,
+                                  heating_threshold_);
   }
 
   void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) const override {

@@ -67,15 +67,6 @@ struct Evaluation {
   bool limited = false;
 };
 
-// The equations of motion at one (t, x) in jets (what the tangent pass reads).
-struct TangentEvaluation {
-  TangentVector xdot;
-  TangentAirData air;
-  TangentScalar thrust;        // [N]
-  TangentScalar sensed_axial;  // [m/s^2]
-  TangentScalar weight;        // [N]
-};
-
 TangentVector3 Constant3(const Eigen::Vector3d& v) {
   return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
 }
@@ -213,18 +204,8 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
                                  const TangentVector& x) const override {
     if (modes_.IsStateCondition(name)) return modes_.TangentStateCondition(name, t, x);
-    const TangentEvaluation e = TangentEvaluate(t, x);
-    if (name == "liftoff") return e.thrust - e.weight;
-    if (name == "axial_acceleration") return e.sensed_axial - staging_threshold_;
-    if (name == "heating") {
-      const TangentScalar& V = e.air.airspeed;
-      return 0.5 * e.air.density * V * V * V - heating_threshold_;
-    }
-    if (name == "ground") return e.air.height + 10.0;
-    const TangentVector3 p(x[0], x[1], x[2]);
-    const TangentVector3 v(x[3], x[4], x[5]);
-    const TangentVector3 a(e.xdot[3], e.xdot[4], e.xdot[5]);
-    return TangentMaxQCondition(p, v, a, e.air);
+    return TangentFlightCondition(name, x, TangentEvaluate(t, x), staging_threshold_,
+                                  heating_threshold_);
   }
 
   void TangentBreakTime(const TangentScalar& t, const TangentVector& x) const override {

@@ -212,4 +212,20 @@ TangentScalar TangentMaxQCondition(const TangentVector3& p_I, const TangentVecto
   return 0.5 * air.ddensity_dh * hdot * V * V + air.density * air.v_air_I.dot(a_air);
 }
 
+TangentScalar TangentFlightCondition(std::string_view name, const TangentVector& x,
+                                     const TangentEvaluation& e, double staging_threshold,
+                                     double heating_threshold) {
+  if (name == "liftoff") return e.thrust - e.weight;
+  if (name == "axial_acceleration") return e.sensed_axial - staging_threshold;
+  if (name == "heating") {
+    const TangentScalar& V = e.air.airspeed;
+    return 0.5 * e.air.density * V * V * V - heating_threshold;
+  }
+  if (name == "ground") return e.air.height + 10.0;
+  const TangentVector3 p(x[0], x[1], x[2]);
+  const TangentVector3 v(x[3], x[4], x[5]);
+  const TangentVector3 a(e.xdot[3], e.xdot[4], e.xdot[5]);
+  return TangentMaxQCondition(p, v, a, e.air);
+}
+
 }  // namespace titan::sim

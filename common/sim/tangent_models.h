@@ -7,6 +7,7 @@
 // altitude derivatives from AtmosphereFit::DensityCurvature and WindProfile::Curvature.
 
 #include <Eigen/Core>
+#include <string_view>
 #include <vector>
 
 #include "common/environment/atmosphere_fit.h"
@@ -98,6 +99,22 @@ TangentForceCoefficients TangentForceCoefficientsAt(const vehicle::AerodynamicsM
                                                     const TangentScalar& mach,
                                                     const TangentScalar& alpha,
                                                     const TangentScalar& beta);
+
+//! What a flight's equations of motion give at one (t, x) in jets (both flights' evaluations).
+struct TangentEvaluation {
+  TangentVector xdot;
+  TangentAirData air;
+  TangentScalar thrust;        //!< [N]
+  TangentScalar sensed_axial;  //!< [m/s^2]
+  TangentScalar weight;        //!< [N]
+};
+
+//! The flights' shared conditions in jets from their evaluation e at (t, x): liftoff,
+//! axial_acceleration (less staging_threshold [m/s^2]), heating (less heating_threshold
+//! [W/m^2]), ground, and otherwise max_q.
+TangentScalar TangentFlightCondition(std::string_view name, const TangentVector& x,
+                                     const TangentEvaluation& e, double staging_threshold,
+                                     double heating_threshold);
 
 //! sim::MaxQCondition in jets.
 TangentScalar TangentMaxQCondition(const TangentVector3& p_I, const TangentVector3& v_I,
