@@ -305,6 +305,17 @@ SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>&
       options.max_iterations, r_f, v_f);
 }
 
+// The parameters of a converged outcome at solve time t (SteeringParameters or its jets).
+template <typename S, typename Parameters>
+void SetParameters(const SolveOutcome<S>& r, const S& t, Parameters& p) {
+  p.lambda_I = r.lambda;
+  p.lambda_dot_I = r.lambda_dot;
+  p.t_ref = t + r.k;
+  p.t_solve = t;
+  p.t_go = r.t_go;
+  p.valid = true;
+}
+
 }  // namespace
 
 const ThrustQuadratureRule& GaussLegendreThrustRule() { return kGaussLegendreRule; }
@@ -450,14 +461,9 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
   solution.predicted_v_I = r.v_f;
   if (r.status != SolveStatus::kConverged) {
     solution.parameters = previous;
-    return solution;
+  } else {
+    SetParameters(r, t, solution.parameters);
   }
-  solution.parameters.lambda_I = r.lambda;
-  solution.parameters.lambda_dot_I = r.lambda_dot;
-  solution.parameters.t_ref = t + r.k;
-  solution.parameters.t_solve = t;
-  solution.parameters.t_go = r.t_go;
-  solution.parameters.valid = true;
   return solution;
 }
 
@@ -537,14 +543,9 @@ TangentSteeringSolution SolveSteeringTangent(
   solution.iterations = r.iterations;
   if (r.status != SolveStatus::kConverged) {
     solution.parameters = previous;
-    return solution;
+  } else {
+    SetParameters(r, t, solution.parameters);
   }
-  solution.parameters.lambda_I = r.lambda;
-  solution.parameters.lambda_dot_I = r.lambda_dot;
-  solution.parameters.t_ref = t + r.k;
-  solution.parameters.t_solve = t;
-  solution.parameters.t_go = r.t_go;
-  solution.parameters.valid = true;
   return solution;
 }
 

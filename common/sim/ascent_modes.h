@@ -122,7 +122,7 @@ class AscentModes {
 
   // ---- The variational pass (sim/tangent.h; ascent_modes_tangent.cc) ------------------------
   // The jets of the discrete state the modes hold (the guidance's held parameters, the held
-  // direction, stage I's ignition time, the cutoff mass), kept beside the doubles and updated
+  // direction, stage I's ignition time), kept beside the doubles and updated
   // after them: every Tangent* call follows the double call of the same event or break time.
 
   //! Starts the jets; the stage I aim's radius and radius rate take the seed directions given
@@ -144,8 +144,6 @@ class AscentModes {
   //! StateCondition in jets.
   TangentScalar TangentStateCondition(std::string_view name, const TangentScalar& t,
                                       const TangentVector& x) const;
-  //! The cutoff mass's jet (zero before stage II shutdown) [kg].
-  const TangentScalar& tangent_cutoff_mass() const { return tangent_->cutoff_mass; }
   const mission::Mission& mission() const { return mission_; }
   const vehicle::Vehicle& vehicle() const { return vehicle_; }
 
@@ -189,7 +187,6 @@ class AscentModes {
     gnc::TangentSteeringParameters held;
     TangentVector3 hold_direction;
     TangentScalar stage1_ignition;
-    TangentScalar cutoff_mass;
     gnc::TangentStageAim stage1_aim;
     gnc::TangentStageAim stage2_aim;
   };

@@ -18,9 +18,6 @@ TangentVector3 Position(const TangentVector& x) {
 TangentVector3 Velocity(const TangentVector& x) {
   return TangentVector3(x[kVelocityIndex], x[kVelocityIndex + 1], x[kVelocityIndex + 2]);
 }
-TangentVector3 Constant(const Eigen::Vector3d& v) {
-  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
-}
 gnc::TangentStageAim ConstantAim(const gnc::StageAim& aim) {
   gnc::TangentStageAim out;
   out.radius = TangentScalar(aim.radius);
@@ -34,7 +31,7 @@ gnc::TangentStageAim ConstantAim(const gnc::StageAim& aim) {
 
 void AscentModes::EnableTangent(int radius_direction, int radius_rate_direction) {
   Tangent t;
-  t.hold_direction = Constant(hold_direction_);
+  t.hold_direction = TangentConstant(hold_direction_);
   t.stage1_aim = ConstantAim(stage1_aim_);
   t.stage2_aim = ConstantAim(stage2_aim_);
   if (radius_direction >= 0) t.stage1_aim.radius.v[radius_direction] = 1.0;
@@ -79,7 +76,6 @@ void AscentModes::TangentOnEvent(std::string_view name, const TangentScalar& t,
     // The direction held is the command just before the event (the held parameters are those
     // of the steering that ended).
     if (j.held.valid) j.hold_direction = gnc::TangentThrustDirection(j.held, t);
-    if (name == "stage2_shutdown") j.cutoff_mass = x[kMassIndex];
   }
   if (name == "stage2_guidance_start") {
     j.held = gnc::TangentSteeringParameters{};
@@ -116,7 +112,7 @@ TangentMatrix3 AscentModes::TangentCommandAttitude(const TangentScalar& t,
 
 TangentVector3 AscentModes::TangentGuidedCommandRate(const TangentScalar& t,
                                                      const TangentMatrix3& R_cmd) const {
-  if (steering_ == Steering::kHold || !held_.valid) return Constant(Eigen::Vector3d::Zero());
+  if (steering_ == Steering::kHold || !held_.valid) return TangentConstant(Eigen::Vector3d::Zero());
   constexpr double kDt = 1e-3;  // [s], as CommandRate
   const TangentVector3 u = gnc::TangentThrustDirection(tangent_->held, t);
   const TangentVector3 u_dot = (gnc::TangentThrustDirection(tangent_->held, t + kDt) -

@@ -161,11 +161,11 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
                                   heating_threshold_);
   }
 
-  void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) const override {
+  void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) override {
     modes_.TangentOnEvent(name, t, x);
   }
 
-  void TangentBreakTime(const TangentScalar& t, const TangentVector& x) const override {
+  void TangentBreakTime(const TangentScalar& t, const TangentVector& x) override {
     modes_.TangentOnBreakTime(t, x);
   }
 
@@ -173,8 +173,9 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
 
   //! The sample quantities the constraints read, in jets.
   TangentSample TangentSampleAt(const TangentScalar& t, const TangentVector& x) const {
-    const TangentEvaluation e = TangentEvaluate(t, x);
-    return {t, e.air.dynamic_pressure, e.air.alpha, e.air.beta};
+    const TangentMatrix3 R_IB = modes_.TangentCommandAttitude(t, x);
+    const TangentAirData air = TangentAir(t, x, R_IB);
+    return {t, air.dynamic_pressure, air.alpha, air.beta};
   }
 
   void set_thresholds(double staging, double heating) {
@@ -273,6 +274,15 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     return e;
   }
 
+  // The air data in jets at (t, x) with the attitude R_IB.
+  TangentAirData TangentAir(const TangentScalar& t, const TangentVector& x,
+                            const TangentMatrix3& R_IB) const {
+    const TangentVector3 p(x[0], x[1], x[2]);
+    const TangentVector3 v(x[3], x[4], x[5]);
+    const TangentScalar theta = mission_epoch_angle_ + environment::wgs84::kRotationRate * t;
+    return ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+  }
+
   TangentEvaluation TangentEvaluate(const TangentScalar& t, const TangentVector& x) const {
     if (ideal_load_relief_) {
       throw std::logic_error("the variational pass does not cover ideal load relief yet");
@@ -285,8 +295,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     const TangentScalar& m = x[kMassIndex];
     const TangentVector4 q_cmd(x[7], x[8], x[9], x[10]);
     const TangentMatrix3 R_IB = modes_.TangentCommandAttitude(t, x);
-    const TangentScalar theta = mission_epoch_angle_ + environment::wgs84::kRotationRate * t;
-    e.air = ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+    e.air = TangentAir(t, x, R_IB);
     const TangentScalar& p_amb = e.air.pressure;
     TangentScalar flow(0.0);
     e.thrust = TangentScalar(0.0);
@@ -314,8 +323,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     const TangentVector3 g = TangentGravity(p);
     e.weight = m * sqrt(g.squaredNorm());
     const Eigen::Vector3d w_E = env::EarthAngularVelocity();
-    const TangentVector3 w_E_jet(TangentScalar(w_E.x()), TangentScalar(w_E.y()),
-                                 TangentScalar(w_E.z()));
+    const TangentVector3 w_E_jet = TangentConstant(w_E);
     e.xdot[kMassIndex] = -flow;
     TangentVector3 v_dot;
     TangentVector4 q_dot;
@@ -342,7 +350,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     return rate_jets_->Rate(t, modes_.phase_time());
   }
 
-  mutable AscentModes modes_;  // mutable for its jets (the tangent calls are const)
+  AscentModes modes_;
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   double quaternion_gain_;

@@ -67,10 +67,6 @@ struct Evaluation {
   bool limited = false;
 };
 
-TangentVector3 Constant3(const Eigen::Vector3d& v) {
-  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
-}
-
 class Flight6Dof final : public HybridSystem, public TangentSystem {
  public:
   Flight6Dof(const mission::Mission& mission, const env::WindProfile* wind,
@@ -208,13 +204,13 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
                                   heating_threshold_);
   }
 
-  void TangentBreakTime(const TangentScalar& t, const TangentVector& x) const override {
+  void TangentBreakTime(const TangentScalar& t, const TangentVector& x) override {
     modes_.TangentOnBreakTime(t, x);
   }
 
   std::string_view BreakTimeOrigin(double b) const override { return modes_.BreakTimeOrigin(b); }
 
-  void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) const override {
+  void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) override {
     modes_.TangentOnEvent(name, t, x);
     if (integral_reset_) {
       for (int i = 0; i < 3; ++i) x[kAttitudeIntegralIndex + i] = TangentScalar(0.0);
@@ -388,7 +384,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
   TangentVector3 OpenLoopRate(const TangentScalar& t) const {
     if (!rate_jets_) throw std::logic_error("Flight6Dof: the tangent seeds were not set");
-    if (modes_.on_pad()) return Constant3(Eigen::Vector3d::Zero());
+    if (modes_.on_pad()) return TangentConstant(Eigen::Vector3d::Zero());
     return rate_jets_->Rate(t, modes_.phase_time());
   }
 
@@ -424,7 +420,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     const TangentScalar xi0 = x[kIntegralIndex], xi1 = x[kIntegralIndex + 1];
     const TangentVector3 attitude_integral(x[kAttitudeIntegralIndex], x[kAttitudeIntegralIndex + 1],
                                            x[kAttitudeIntegralIndex + 2]);
-    const TangentVector3 w_E = Constant3(env::EarthAngularVelocity());
+    const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
     const TangentMatrix3 R_IB = TangentRotationMatrix(q / sqrt(q.squaredNorm()));
     const TangentScalar theta = epoch_angle_ + env::wgs84::kRotationRate * t;
     e.air = ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
@@ -463,10 +459,10 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
                                   0.5 * (Re(1, 0) - Re(0, 1)));
     if (modes_.steering() != Steering::kOpenLoop && engines.total_thrust.a > 0.0) {
       // The trim line (Evaluate): from the thrust-weighted mean thrust point to the cg.
-      TangentVector3 mean_point = Constant3(Eigen::Vector3d::Zero());
+      TangentVector3 mean_point = TangentConstant(Eigen::Vector3d::Zero());
       for (int k = 0; k < engines.values.count; ++k) {
         mean_point += engines.thrust[static_cast<std::size_t>(k)] *
-                      Constant3(engines.values.engine[static_cast<std::size_t>(k)].point_B);
+                      TangentConstant(engines.values.engine[static_cast<std::size_t>(k)].point_B);
       }
       mean_point /= engines.total_thrust;
       TangentVector3 trim_line = mp.cg_B - mean_point;
@@ -516,7 +512,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
       return TangentVector3(TangentScalar(0.0), -f.z() / m, f.y() / m);
     };
     // The residual at the converged c0, with c held: its derivative along the seeds.
-    const TangentVector3 c0 = Constant3(ev.control);
+    const TangentVector3 c0 = TangentConstant(ev.control);
     const TangentThrustLoads th0 = TangentThrustAt(engines, mp.cg_B, c0, false);
     const TangentVector3 wdot0 = TangentSolveSpd(mp.inertia_B, base_moment + th0.moment_B);
     const TangentVector3 n0 = lateral(aero.force_B + th0.force_B);
@@ -565,13 +561,13 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     return e;
   }
 
-  mutable AscentModes modes_;  // mutable for its jets (the tangent calls are const)
+  AscentModes modes_;
   const vehicle::Vehicle& vehicle_;
   const env::WindProfile* wind_;
   double quaternion_gain_;
   double epoch_angle_;
   std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
-  mutable bool integral_reset_ = false;        // the last OnEvent zeroed the attitude integral
+  bool integral_reset_ = false;                // the last OnEvent zeroed the attitude integral
   const gnc::AutopilotSchedule& autopilot_;
   std::vector<double> autopilot_breaks_;
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();

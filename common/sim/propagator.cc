@@ -286,6 +286,19 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
     result.last_step = last_step;
   };
 
+  // The listener's view of the step just accepted (from t_start over h; x_start_ to x_).
+  const auto tell = [&](double h, StepEnd end, int scheduled_index, int event_index) {
+    StepRecord step;
+    step.t = t_start;
+    step.h = h;
+    step.x_start = &x_start_;
+    step.x_end = &x_;
+    step.end = end;
+    step.scheduled_index = scheduled_index;
+    step.event_index = event_index;
+    listener->OnStep(stop, step);
+  };
+
   while (true) {
     if (t_ == target.t) {
       result.scheduled_index = target.scheduled_index;
@@ -327,14 +340,8 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
       x_.swap(x_end_);
       g_start_.swap(g_end_);
       if (listener != nullptr) {
-        StepRecord step;
-        step.t = t_start;
-        step.h = h;
-        step.x_start = &x_start_;
-        step.x_end = &x_;
-        step.end = landing ? StepEnd::kTarget : StepEnd::kFree;
-        step.scheduled_index = landing ? target.scheduled_index : -1;
-        listener->OnStep(stop, step);
+        tell(h, landing ? StepEnd::kTarget : StepEnd::kFree, landing ? target.scheduled_index : -1,
+             -1);
       }
       if (observer) observer(t_, x_);
       continue;
@@ -373,16 +380,7 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
     t_ = tb;
     x_start_.swap(x_);
     x_.swap(x_b_);
-    if (listener != nullptr) {
-      StepRecord step;
-      step.t = t_start;
-      step.h = hb;
-      step.x_start = &x_start_;
-      step.x_end = &x_;
-      step.end = StepEnd::kEvent;
-      step.event_index = primary;
-      listener->OnStep(stop, step);
-    }
+    if (listener != nullptr) tell(hb, StepEnd::kEvent, -1, primary);
     if (observer) observer(t_, x_);
     finish(StopReason::kEvent);
     return;

@@ -26,6 +26,11 @@ using TangentVector3 = Eigen::Matrix<TangentScalar, 3, 1>;
 using TangentVector4 = Eigen::Matrix<TangentScalar, 4, 1>;
 using TangentMatrix3 = Eigen::Matrix<TangentScalar, 3, 3>;
 
+//! A double vector as jets (constants: zero derivatives).
+inline TangentVector3 TangentConstant(const Eigen::Vector3d& v) {
+  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
+}
+
 //! The jet form of a hybrid system's right-hand side, conditions and event jumps, in the mode
 //! the system is in (the double run changes the modes; the tangent pass reads them).
 class TangentSystem {
@@ -44,14 +49,14 @@ class TangentSystem {
     return {};
   }
   //! After the double OnBreakTime at a break time: held discrete state in jets (guidance).
-  virtual void TangentBreakTime(const TangentScalar& t, const TangentVector& x) const {
+  virtual void TangentBreakTime(const TangentScalar& t, const TangentVector& x) {
     (void)t;
     (void)x;
   }
   //! The jet form of the state jump of event `event` (called after the double OnEvent, so the
   //! system is in the mode after the event; x holds the jets from before the jump). The
   //! default is no jump other than constants (mass jettisons), which leave derivatives alone.
-  virtual void TangentJump(std::string_view event, const TangentScalar& t, TangentVector& x) const {
+  virtual void TangentJump(std::string_view event, const TangentScalar& t, TangentVector& x) {
     (void)event;
     (void)t;
     (void)x;

@@ -15,11 +15,6 @@ using math::Lift;
 
 Eigen::Vector3d ValueOf(const TangentVector3& v) { return {v.x().a, v.y().a, v.z().a}; }
 
-// A vector of jets from a double vector (constants).
-TangentVector3 Constant(const Eigen::Vector3d& v) {
-  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
-}
-
 TangentScalar Dot(const Eigen::Vector3d& a, const TangentVector3& b) {
   return a.x() * b.x() + a.y() * b.y() + a.z() * b.z();
 }
@@ -33,8 +28,8 @@ OpenLoopRateJets::OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule,
   rate_.resize(segments.size());
   accel_.resize(segments.size());
   for (std::size_t k = 0; k < segments.size(); ++k) {
-    rate_[k] = Constant(segments[k].rate_B);
-    accel_[k] = Constant(segments[k].accel_B);
+    rate_[k] = TangentConstant(segments[k].rate_B);
+    accel_[k] = TangentConstant(segments[k].accel_B);
   }
   for (const auto& seed : seeds) {
     auto& jets = seed.acceleration ? accel_ : rate_;
@@ -43,7 +38,7 @@ OpenLoopRateJets::OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule,
 }
 
 TangentVector3 OpenLoopRateJets::Rate(const TangentScalar& t, double phase_time) const {
-  TangentVector3 w = Constant(Eigen::Vector3d::Zero());
+  TangentVector3 w = TangentConstant(Eigen::Vector3d::Zero());
   const auto& segments = schedule_.segments();
   for (std::size_t k = 0; k < segments.size(); ++k) {
     if (!(phase_time >= segments[k].t_start && phase_time < segments[k].t_end)) continue;
@@ -150,7 +145,7 @@ TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVec
   out.speed_of_sound = Lift(a.speed_of_sound, a.dspeed_of_sound_dh, out.height);
   out.ddensity_dh = Lift(a.ddensity_dh, atmosphere.DensityCurvature(h), out.height);
 
-  const TangentVector3 w_E = Constant(env::EarthAngularVelocity());
+  const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
   out.v_air_I = v_I - w_E.cross(p_I);
   TangentMatrix3 R_EL;
   R_EL << -sin_lat * cos_lon, -sin_lon, -cos_lat * cos_lon,  //
@@ -203,7 +198,7 @@ TangentForceCoefficients TangentForceCoefficientsAt(const vehicle::AerodynamicsM
 
 TangentScalar TangentMaxQCondition(const TangentVector3& p_I, const TangentVector3& v_I,
                                    const TangentVector3& a_I, const TangentAirData& air) {
-  const TangentVector3 w_E = Constant(env::EarthAngularVelocity());
+  const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
   const TangentVector3 up = p_I / sqrt(p_I.squaredNorm());
   const TangentScalar hdot = up.dot(v_I - w_E.cross(p_I));
   TangentVector3 a_air = a_I - w_E.cross(v_I);

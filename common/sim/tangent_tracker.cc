@@ -8,8 +8,8 @@
 
 namespace titan::sim {
 
-TangentTracker::TangentTracker(ButcherTableau tableau, const TangentSystem& system,
-                               TangentScalar t0, TangentVector x0)
+TangentTracker::TangentTracker(ButcherTableau tableau, TangentSystem& system, TangentScalar t0,
+                               TangentVector x0)
     : tableau_(std::move(tableau)), system_(system), t_(t0), x_(std::move(x0)) {
   std::string why;
   if (!tableau_.Validate(&why)) throw std::invalid_argument("TangentTracker: tableau: " + why);

@@ -31,8 +31,7 @@ namespace titan::sim {
 class TangentTracker final : public SequenceListener {
  public:
   //! Starts at time jet t0 and state jets x0 (their values those the double run starts from).
-  TangentTracker(ButcherTableau tableau, const TangentSystem& system, TangentScalar t0,
-                 TangentVector x0);
+  TangentTracker(ButcherTableau tableau, TangentSystem& system, TangentScalar t0, TangentVector x0);
 
   //! Stops following the run once event `name` has fired (the rest of the flight is not
   //! differentiated; the jets stay those just after the event).
@@ -60,7 +59,7 @@ class TangentTracker final : public SequenceListener {
   void AlignValues(const Eigen::VectorXd& x);
 
   ButcherTableau tableau_;
-  const TangentSystem& system_;
+  TangentSystem& system_;
   TangentScalar t_;
   TangentVector x_;
   std::vector<ScheduledOrigin> origins_;

@@ -40,10 +40,6 @@ TangentMatrix3 ParallelAxisDerivative(const TangentVector3& d, const TangentVect
   return m;
 }
 
-TangentVector3 Constant3(const Eigen::Vector3d& v) {
-  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
-}
-
 }  // namespace
 
 TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel& model,
@@ -89,7 +85,7 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
     out.d_inertia_d_mass = di_t;
     return out;
   }
-  const TangentVector3 r_p = Constant3(payload.cg_B);
+  const TangentVector3 r_p = TangentConstant(payload.cg_B);
   const TangentVector3 c = (table_mass * c_t + dm * r_p) / mass;
   const TangentVector3 dc = (c_t + table_mass * dc_t - c) / mass;
   const TangentVector3 d1 = c_t - c;
@@ -119,7 +115,7 @@ TangentAeroLoads TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
   const TangentScalar qsl = qs * ref.length;
   const TangentVector3 moment_mrp(qsl * lift(c.roll), qsl * lift(c.pitch), qsl * lift(c.yaw));
   out.moment_cg_B =
-      moment_mrp + (Constant3(ref.moment_reference_point_B) - cg_B).cross(out.force_B);
+      moment_mrp + (TangentConstant(ref.moment_reference_point_B) - cg_B).cross(out.force_B);
   return out;
 }
 
@@ -157,8 +153,8 @@ TangentEngineSet TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
 TangentThrustLoads TangentThrustAt(const TangentEngineSet& set, const TangentVector3& cg_B,
                                    const TangentVector3& c, bool clamp) {
   TangentThrustLoads out;
-  out.force_B = Constant3(Eigen::Vector3d::Zero());
-  out.moment_B = Constant3(Eigen::Vector3d::Zero());
+  out.force_B = TangentConstant(Eigen::Vector3d::Zero());
+  out.moment_B = TangentConstant(Eigen::Vector3d::Zero());
   for (int k = 0; k < set.values.count; ++k) {
     const ActiveEngine& e = set.values.engine[static_cast<std::size_t>(k)];
     TangentScalar pitch = c[gnc::kPitch] + e.roll_mix[0] * c[gnc::kRoll];
@@ -175,7 +171,7 @@ TangentThrustLoads TangentThrustAt(const TangentEngineSet& set, const TangentVec
     u /= sqrt(u.squaredNorm());
     const TangentVector3 force = set.thrust[static_cast<std::size_t>(k)] * u;
     out.force_B += force;
-    out.moment_B += (Constant3(e.point_B) - cg_B).cross(force);
+    out.moment_B += (TangentConstant(e.point_B) - cg_B).cross(force);
   }
   if (set.values.roll_jet_torque > 0.0) {
     TangentScalar u = c[gnc::kRoll] / kRollJetFullCommand;

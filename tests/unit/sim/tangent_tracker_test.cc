@@ -61,7 +61,7 @@ class Ball final : public HybridSystem, public TangentSystem {
                                  const TangentVector& x) const override {
     return x[1];
   }
-  void TangentJump(std::string_view event, const TangentScalar&, TangentVector& x) const override {
+  void TangentJump(std::string_view event, const TangentScalar&, TangentVector& x) override {
     if (event == "apex") x[0] *= 0.9;
   }
   std::string_view BreakTimeOrigin(double) const override { return "apex"; }
