@@ -20,6 +20,14 @@
 #include <cmath>
 #include <limits>
 
+// The jet arithmetic is forced inline: in the large functions of the models the compiler's own
+// budget leaves most of it as calls (a third of the variational pass's time went to the calls).
+#if defined(__GNUC__)
+#define TITAN_JET_INLINE inline __attribute__((always_inline))
+#else
+#define TITAN_JET_INLINE inline
+#endif
+
 namespace titan::math {
 
 //! The width of the jets of the flights' variational pass (sim/tangent.h).
@@ -28,13 +36,21 @@ inline constexpr int kTangentWidth = 8;
 template <int N>
 struct Jet {
   using Vector = Eigen::Matrix<double, N, 1>;
-  double a = 0.0;             //!< value
-  Vector v = Vector::Zero();  //!< derivatives along the N directions
+  double a = 0.0;  //!< value
+  Vector v;        //!< derivatives along the N directions (zero unless given)
 
-  Jet() = default;
+  //! Tag of the constructor that leaves v unset (the operators below fill it).
+  struct Unset {};
+
+  TITAN_JET_INLINE Jet() { SetZero(); }
   //! A constant (zero derivatives); implicit, so that doubles mix with jets.
-  Jet(double value) : a(value) {}  // NOLINT(google-explicit-constructor)
-  Jet(double value, const Vector& derivatives) : a(value), v(derivatives) {}
+  TITAN_JET_INLINE Jet(double value) : a(value) {  // NOLINT(google-explicit-constructor)
+    SetZero();
+  }
+  TITAN_JET_INLINE Jet(double value, const Vector& derivatives) : a(value) {
+    for (int i = 0; i < N; ++i) v.data()[i] = derivatives.data()[i];
+  }
+  TITAN_JET_INLINE Jet(double value, Unset) : a(value) {}
   //! The seed of direction k: value with derivative 1 along k.
   static Jet Seed(double value, int k) {
     Jet j(value);
@@ -42,127 +58,163 @@ struct Jet {
     return j;
   }
 
-  Jet& operator+=(const Jet& o) {
+  TITAN_JET_INLINE Jet& operator+=(const Jet& o) {
     a += o.a;
-    v += o.v;
+    for (int i = 0; i < N; ++i) v.data()[i] += o.v.data()[i];
     return *this;
   }
-  Jet& operator-=(const Jet& o) {
+  TITAN_JET_INLINE Jet& operator-=(const Jet& o) {
     a -= o.a;
-    v -= o.v;
+    for (int i = 0; i < N; ++i) v.data()[i] -= o.v.data()[i];
     return *this;
   }
-  Jet& operator*=(const Jet& o) {
-    v = o.a * v + a * o.v;
+  TITAN_JET_INLINE Jet& operator*=(const Jet& o) {
+    for (int i = 0; i < N; ++i) v.data()[i] = o.a * v.data()[i] + a * o.v.data()[i];
     a *= o.a;
     return *this;
   }
-  Jet& operator/=(const Jet& o) {
+  TITAN_JET_INLINE Jet& operator/=(const Jet& o) {
     a /= o.a;
-    v = (v - a * o.v) * (1.0 / o.a);
+    const double r = 1.0 / o.a;
+    for (int i = 0; i < N; ++i) v.data()[i] = (v.data()[i] - a * o.v.data()[i]) * r;
     return *this;
   }
-  Jet& operator+=(double s) {
+  TITAN_JET_INLINE Jet& operator+=(double s) {
     a += s;
     return *this;
   }
-  Jet& operator-=(double s) {
+  TITAN_JET_INLINE Jet& operator-=(double s) {
     a -= s;
     return *this;
   }
-  Jet& operator*=(double s) {
+  TITAN_JET_INLINE Jet& operator*=(double s) {
     a *= s;
-    v *= s;
+    for (int i = 0; i < N; ++i) v.data()[i] *= s;
     return *this;
   }
-  Jet& operator/=(double s) {
+  TITAN_JET_INLINE Jet& operator/=(double s) {
     a /= s;
-    v *= 1.0 / s;
+    const double r = 1.0 / s;
+    for (int i = 0; i < N; ++i) v.data()[i] *= r;
     return *this;
+  }
+
+ private:
+  TITAN_JET_INLINE void SetZero() {
+    for (int i = 0; i < N; ++i) v.data()[i] = 0.0;
   }
 };
+
+namespace jet_detail {
+//! value with derivatives c * x.v
+template <int N>
+TITAN_JET_INLINE Jet<N> Scaled(double value, const Jet<N>& x, double c) {
+  Jet<N> r(value, typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) r.v.data()[i] = x.v.data()[i] * c;
+  return r;
+}
+}  // namespace jet_detail
 
 //! The value of a double or a jet.
 inline double Value(double x) { return x; }
 template <int N>
-double Value(const Jet<N>& x) {
+TITAN_JET_INLINE double Value(const Jet<N>& x) {
   return x.a;
 }
 
 template <int N>
-Jet<N> operator-(const Jet<N>& x) {
-  return Jet<N>(-x.a, -x.v);
+TITAN_JET_INLINE Jet<N> operator-(const Jet<N>& x) {
+  Jet<N> r(-x.a, typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) r.v.data()[i] = -x.v.data()[i];
+  return r;
 }
 template <int N>
-Jet<N> operator+(const Jet<N>& x) {
+TITAN_JET_INLINE Jet<N> operator+(const Jet<N>& x) {
   return x;
 }
 template <int N>
-Jet<N> operator+(const Jet<N>& x, const Jet<N>& y) {
-  return Jet<N>(x.a + y.a, x.v + y.v);
+TITAN_JET_INLINE Jet<N> operator+(const Jet<N>& x, const Jet<N>& y) {
+  Jet<N> r(x.a + y.a, typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) r.v.data()[i] = x.v.data()[i] + y.v.data()[i];
+  return r;
 }
 template <int N>
-Jet<N> operator+(const Jet<N>& x, double s) {
-  return Jet<N>(x.a + s, x.v);
+TITAN_JET_INLINE Jet<N> operator+(const Jet<N>& x, double s) {
+  Jet<N> r = x;
+  r.a = x.a + s;
+  return r;
 }
 template <int N>
-Jet<N> operator+(double s, const Jet<N>& x) {
-  return Jet<N>(s + x.a, x.v);
+TITAN_JET_INLINE Jet<N> operator+(double s, const Jet<N>& x) {
+  Jet<N> r = x;
+  r.a = s + x.a;
+  return r;
 }
 template <int N>
-Jet<N> operator-(const Jet<N>& x, const Jet<N>& y) {
-  return Jet<N>(x.a - y.a, x.v - y.v);
+TITAN_JET_INLINE Jet<N> operator-(const Jet<N>& x, const Jet<N>& y) {
+  Jet<N> r(x.a - y.a, typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) r.v.data()[i] = x.v.data()[i] - y.v.data()[i];
+  return r;
 }
 template <int N>
-Jet<N> operator-(const Jet<N>& x, double s) {
-  return Jet<N>(x.a - s, x.v);
+TITAN_JET_INLINE Jet<N> operator-(const Jet<N>& x, double s) {
+  Jet<N> r = x;
+  r.a = x.a - s;
+  return r;
 }
 template <int N>
-Jet<N> operator-(double s, const Jet<N>& x) {
-  return Jet<N>(s - x.a, -x.v);
+TITAN_JET_INLINE Jet<N> operator-(double s, const Jet<N>& x) {
+  Jet<N> r(s - x.a, typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) r.v.data()[i] = -x.v.data()[i];
+  return r;
 }
 template <int N>
-Jet<N> operator*(const Jet<N>& x, const Jet<N>& y) {
-  return Jet<N>(x.a * y.a, y.a * x.v + x.a * y.v);
+TITAN_JET_INLINE Jet<N> operator*(const Jet<N>& x, const Jet<N>& y) {
+  Jet<N> r(x.a * y.a, typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) r.v.data()[i] = y.a * x.v.data()[i] + x.a * y.v.data()[i];
+  return r;
 }
 template <int N>
-Jet<N> operator*(const Jet<N>& x, double s) {
-  return Jet<N>(x.a * s, x.v * s);
+TITAN_JET_INLINE Jet<N> operator*(const Jet<N>& x, double s) {
+  return jet_detail::Scaled(x.a * s, x, s);
 }
 template <int N>
-Jet<N> operator*(double s, const Jet<N>& x) {
-  return Jet<N>(s * x.a, s * x.v);
+TITAN_JET_INLINE Jet<N> operator*(double s, const Jet<N>& x) {
+  return jet_detail::Scaled(s * x.a, x, s);
 }
 // The values of quotients are the double quotients (bit for bit), so that code templated on
 // its scalar takes the same branches with jets as with doubles.
 template <int N>
-Jet<N> operator/(const Jet<N>& x, const Jet<N>& y) {
+TITAN_JET_INLINE Jet<N> operator/(const Jet<N>& x, const Jet<N>& y) {
   const double q = x.a / y.a;
-  return Jet<N>(q, (x.v - q * y.v) * (1.0 / y.a));
+  const double r = 1.0 / y.a;
+  Jet<N> out(q, typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) out.v.data()[i] = (x.v.data()[i] - q * y.v.data()[i]) * r;
+  return out;
 }
 template <int N>
-Jet<N> operator/(const Jet<N>& x, double s) {
-  return Jet<N>(x.a / s, x.v * (1.0 / s));
+TITAN_JET_INLINE Jet<N> operator/(const Jet<N>& x, double s) {
+  return jet_detail::Scaled(x.a / s, x, 1.0 / s);
 }
 template <int N>
-Jet<N> operator/(double s, const Jet<N>& x) {
+TITAN_JET_INLINE Jet<N> operator/(double s, const Jet<N>& x) {
   const double q = s / x.a;
-  return Jet<N>(q, x.v * (-q / x.a));
+  return jet_detail::Scaled(q, x, -q / x.a);
 }
 
 // Comparisons: by value.
-#define TITAN_JET_COMPARISON(op)                       \
-  template <int N>                                     \
-  bool operator op(const Jet<N>& x, const Jet<N>& y) { \
-    return x.a op y.a;                                 \
-  }                                                    \
-  template <int N>                                     \
-  bool operator op(const Jet<N>& x, double s) {        \
-    return x.a op s;                                   \
-  }                                                    \
-  template <int N>                                     \
-  bool operator op(double s, const Jet<N>& x) {        \
-    return s op x.a;                                   \
+#define TITAN_JET_COMPARISON(op)                                        \
+  template <int N>                                                      \
+  TITAN_JET_INLINE bool operator op(const Jet<N>& x, const Jet<N>& y) { \
+    return x.a op y.a;                                                  \
+  }                                                                     \
+  template <int N>                                                      \
+  TITAN_JET_INLINE bool operator op(const Jet<N>& x, double s) {        \
+    return x.a op s;                                                    \
+  }                                                                     \
+  template <int N>                                                      \
+  TITAN_JET_INLINE bool operator op(double s, const Jet<N>& x) {        \
+    return s op x.a;                                                    \
   }
 TITAN_JET_COMPARISON(<)
 TITAN_JET_COMPARISON(<=)
@@ -174,90 +226,94 @@ TITAN_JET_COMPARISON(!=)
 
 // Elementary functions (found by argument-dependent lookup, as the std:: ones are for double).
 template <int N>
-Jet<N> sqrt(const Jet<N>& x) {
+TITAN_JET_INLINE Jet<N> sqrt(const Jet<N>& x) {
   const double s = std::sqrt(x.a);
-  return Jet<N>(s, x.v * (0.5 / s));
+  return jet_detail::Scaled(s, x, (0.5 / s));
 }
 template <int N>
-Jet<N> abs(const Jet<N>& x) {
+TITAN_JET_INLINE Jet<N> abs(const Jet<N>& x) {
   return x.a < 0.0 ? -x : x;
 }
 template <int N>
-Jet<N> sin(const Jet<N>& x) {
-  return Jet<N>(std::sin(x.a), x.v * std::cos(x.a));
+TITAN_JET_INLINE Jet<N> sin(const Jet<N>& x) {
+  return jet_detail::Scaled(std::sin(x.a), x, std::cos(x.a));
 }
 template <int N>
-Jet<N> cos(const Jet<N>& x) {
-  return Jet<N>(std::cos(x.a), x.v * -std::sin(x.a));
+TITAN_JET_INLINE Jet<N> cos(const Jet<N>& x) {
+  return jet_detail::Scaled(std::cos(x.a), x, -std::sin(x.a));
 }
 template <int N>
-Jet<N> tan(const Jet<N>& x) {
+TITAN_JET_INLINE Jet<N> tan(const Jet<N>& x) {
   const double t = std::tan(x.a);
-  return Jet<N>(t, x.v * (1.0 + t * t));
+  return jet_detail::Scaled(t, x, (1.0 + t * t));
 }
 template <int N>
-Jet<N> asin(const Jet<N>& x) {
-  return Jet<N>(std::asin(x.a), x.v * (1.0 / std::sqrt(1.0 - x.a * x.a)));
+TITAN_JET_INLINE Jet<N> asin(const Jet<N>& x) {
+  return jet_detail::Scaled(std::asin(x.a), x, (1.0 / std::sqrt(1.0 - x.a * x.a)));
 }
 template <int N>
-Jet<N> acos(const Jet<N>& x) {
-  return Jet<N>(std::acos(x.a), x.v * (-1.0 / std::sqrt(1.0 - x.a * x.a)));
+TITAN_JET_INLINE Jet<N> acos(const Jet<N>& x) {
+  return jet_detail::Scaled(std::acos(x.a), x, (-1.0 / std::sqrt(1.0 - x.a * x.a)));
 }
 template <int N>
-Jet<N> atan(const Jet<N>& x) {
-  return Jet<N>(std::atan(x.a), x.v * (1.0 / (1.0 + x.a * x.a)));
+TITAN_JET_INLINE Jet<N> atan(const Jet<N>& x) {
+  return jet_detail::Scaled(std::atan(x.a), x, (1.0 / (1.0 + x.a * x.a)));
 }
 //! atan2(y, x), with the derivative (x dy - y dx) / (x^2 + y^2).
 template <int N>
-Jet<N> atan2(const Jet<N>& y, const Jet<N>& x) {
-  const double r2 = x.a * x.a + y.a * y.a;
-  return Jet<N>(std::atan2(y.a, x.a), (x.a * y.v - y.a * x.v) * (1.0 / r2));
+TITAN_JET_INLINE Jet<N> atan2(const Jet<N>& y, const Jet<N>& x) {
+  const double r = 1.0 / (x.a * x.a + y.a * y.a);
+  Jet<N> out(std::atan2(y.a, x.a), typename Jet<N>::Unset{});
+  for (int i = 0; i < N; ++i) out.v.data()[i] = (x.a * y.v.data()[i] - y.a * x.v.data()[i]) * r;
+  return out;
 }
 template <int N>
-Jet<N> exp(const Jet<N>& x) {
+TITAN_JET_INLINE Jet<N> exp(const Jet<N>& x) {
   const double e = std::exp(x.a);
-  return Jet<N>(e, x.v * e);
+  return jet_detail::Scaled(e, x, e);
 }
 template <int N>
-Jet<N> expm1(const Jet<N>& x) {
-  return Jet<N>(std::expm1(x.a), x.v * std::exp(x.a));
+TITAN_JET_INLINE Jet<N> expm1(const Jet<N>& x) {
+  return jet_detail::Scaled(std::expm1(x.a), x, std::exp(x.a));
 }
 template <int N>
-Jet<N> log1p(const Jet<N>& x) {
-  return Jet<N>(std::log1p(x.a), x.v * (1.0 / (1.0 + x.a)));
+TITAN_JET_INLINE Jet<N> log1p(const Jet<N>& x) {
+  return jet_detail::Scaled(std::log1p(x.a), x, (1.0 / (1.0 + x.a)));
 }
 template <int N>
-Jet<N> log(const Jet<N>& x) {
-  return Jet<N>(std::log(x.a), x.v * (1.0 / x.a));
+TITAN_JET_INLINE Jet<N> log(const Jet<N>& x) {
+  return jet_detail::Scaled(std::log(x.a), x, (1.0 / x.a));
 }
 //! x^p for a constant exponent p.
 template <int N>
-Jet<N> pow(const Jet<N>& x, double p) {
+TITAN_JET_INLINE Jet<N> pow(const Jet<N>& x, double p) {
   const double y = std::pow(x.a, p);
-  return Jet<N>(y, x.v * (p * std::pow(x.a, p - 1.0)));
+  return jet_detail::Scaled(y, x, (p * std::pow(x.a, p - 1.0)));
 }
 template <int N>
-bool isfinite(const Jet<N>& x) {
+TITAN_JET_INLINE bool isfinite(const Jet<N>& x) {
   return std::isfinite(x.a) && x.v.allFinite();
 }
 template <int N>
-bool isnan(const Jet<N>& x) {
+TITAN_JET_INLINE bool isnan(const Jet<N>& x) {
   return std::isnan(x.a);
 }
 
 //! A jet from a function value f(x) and its partials df/dx_i at the values of arguments x_i:
 //! v = sum_i df/dx_i v(x_i).
 template <int N, int M>
-Jet<N> Lift(double value, const Eigen::Matrix<double, M, 1>& gradient,
-            const Eigen::Matrix<Jet<N>, M, 1>& arguments) {
+TITAN_JET_INLINE Jet<N> Lift(double value, const Eigen::Matrix<double, M, 1>& gradient,
+                             const Eigen::Matrix<Jet<N>, M, 1>& arguments) {
   Jet<N> out(value);
-  for (int i = 0; i < M; ++i) out.v += gradient[i] * arguments[i].v;
+  for (int i = 0; i < M; ++i) {
+    for (int k = 0; k < N; ++k) out.v.data()[k] += gradient[i] * arguments[i].v.data()[k];
+  }
   return out;
 }
 //! The one-argument form: f(x) with f'(x).
 template <int N>
-Jet<N> Lift(double value, double derivative, const Jet<N>& x) {
-  return Jet<N>(value, x.v * derivative);
+TITAN_JET_INLINE Jet<N> Lift(double value, double derivative, const Jet<N>& x) {
+  return jet_detail::Scaled(value, x, derivative);
 }
 
 //! Overloads so that code templated on its scalar can call these for double as well.
