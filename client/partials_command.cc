@@ -72,9 +72,9 @@ int RunPartials(int argc, const char* const* argv) {
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top partials [OPTIONS]\n\n"
                  "NAVE partials of the constraints and the margin with respect to the controls\n"
-                 "(the stage 0 rates and the stage I aim; the stage II cutoff control is not\n"
-                 "covered yet), from the variational pass of the whole flight at the mission's\n"
-                 "controls, beside central differences. Exit 1 if an entry disagrees.\n\n"
+                 "(the stage 0 rates, the stage I aim and the stage II cutoff), from the\n"
+                 "variational pass of the whole flight at the mission's controls, beside central\n"
+                 "differences. Exit 1 if an entry disagrees.\n\n"
               << cl.OptionsHelp();
     return 0;
   }

@@ -108,6 +108,7 @@ AscentModes::AscentModes(const mission::Mission& mission,
       guidance_(guidance),
       schedule_(steering.Schedule()),
       schedule_breaks_(schedule_.BreakTimes()),
+      stage2_cutoff_true_anomaly_(stage2_cutoff_true_anomaly),
       phase_time_(-std::numeric_limits<double>::infinity()) {
   const auto& park = mission.park_orbit();
   const double a = env::wgs84::kSemiMajorAxis;

@@ -125,9 +125,11 @@ class AscentModes {
   // direction, stage I's ignition time), kept beside the doubles and updated
   // after them: every Tangent* call follows the double call of the same event or break time.
 
-  //! Starts the jets; the stage I aim's radius and radius rate take the seed directions given
-  //! (-1: none).
-  void EnableTangent(int stage1_aim_radius_direction, int stage1_aim_radius_rate_direction);
+  //! Starts the jets; the stage I aim's radius and radius rate and the stage II cutoff's true
+  //! anomaly (through the stage II aim's radius, radius rate and speed) take the seed
+  //! directions given (-1: none).
+  void EnableTangent(int stage1_aim_radius_direction, int stage1_aim_radius_rate_direction,
+                     int stage2_cutoff_true_anomaly_direction);
   //! After OnEvent(name, t, x): the jets of its effects (t, x the jets there).
   void TangentOnEvent(std::string_view name, const TangentScalar& t, const TangentVector& x);
   //! After OnBreakTime(t, x): a guidance cycle's new parameters, in jets.
@@ -157,6 +159,7 @@ class AscentModes {
   std::vector<double> schedule_breaks_;  // the schedule's segment boundaries [s]
   gnc::StageAim stage1_aim_;
   gnc::StageAim stage2_aim_;
+  double stage2_cutoff_true_anomaly_;  // [rad] the stage II aim's place on the park orbit
 
   bool on_pad_ = true;
   bool srm_burning_ = false;

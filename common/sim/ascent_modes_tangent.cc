@@ -29,13 +29,31 @@ gnc::TangentStageAim ConstantAim(const gnc::StageAim& aim) {
 
 }  // namespace
 
-void AscentModes::EnableTangent(int radius_direction, int radius_rate_direction) {
+void AscentModes::EnableTangent(int radius_direction, int radius_rate_direction,
+                                int true_anomaly_direction) {
   Tangent t;
   t.hold_direction = TangentConstant(hold_direction_);
   t.stage1_aim = ConstantAim(stage1_aim_);
   t.stage2_aim = ConstantAim(stage2_aim_);
   if (radius_direction >= 0) t.stage1_aim.radius.v[radius_direction] = 1.0;
   if (radius_rate_direction >= 0) t.stage1_aim.radius_rate.v[radius_rate_direction] = 1.0;
+  if (true_anomaly_direction >= 0) {
+    // gnc::OrbitInjectionAim in jets of the true anomaly; the values stay the double aim's.
+    const auto& park = mission_.park_orbit();
+    const double r_p = environment::wgs84::kSemiMajorAxis + park.perigee_altitude;
+    const double r_a = environment::wgs84::kSemiMajorAxis + park.apogee_altitude;
+    const double mu = environment::wgs84::kGravitationalParameter;
+    const double a = 0.5 * (r_p + r_a);
+    const double e = (r_a - r_p) / (r_a + r_p);
+    const double p = a * (1.0 - e * e);
+    TangentScalar nu(stage2_cutoff_true_anomaly_);
+    nu.v[true_anomaly_direction] = 1.0;
+    const TangentScalar radius = p / (1.0 + e * cos(nu));
+    const TangentScalar speed = sqrt(mu * (2.0 / radius - 1.0 / a));
+    t.stage2_aim.radius.v = radius.v;
+    t.stage2_aim.radius_rate.v = (std::sqrt(mu / p) * e * sin(nu)).v;
+    t.stage2_aim.speed.v = speed.v;
+  }
   tangent_ = t;
 }
 

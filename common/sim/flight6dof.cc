@@ -189,7 +189,8 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
   void SetTangentSeeds(const TangentSeeds& seeds) {
     rate_jets_.emplace(modes_.schedule(), seeds.open_loop);
-    modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate);
+    modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate,
+                         seeds.stage2_cutoff_true_anomaly);
   }
 
   void TangentDerivatives(const TangentScalar& t, const TangentVector& x,

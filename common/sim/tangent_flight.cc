@@ -32,7 +32,8 @@ void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const
   }
   for (const auto& [direction, what] :
        {std::pair{stage1_aim_radius, "stage1_aim_radius"},
-        std::pair{stage1_aim_radius_rate, "stage1_aim_radius_rate"}}) {
+        std::pair{stage1_aim_radius_rate, "stage1_aim_radius_rate"},
+        std::pair{stage2_cutoff_true_anomaly, "stage2_cutoff_true_anomaly"}}) {
     if (direction < 0) continue;
     if (direction >= kTangentWidth || used[static_cast<std::size_t>(direction)]) {
       throw std::invalid_argument(std::string("TangentSeeds.") + what + ": direction " +

@@ -24,6 +24,8 @@ struct TangentSeeds {
   std::vector<OpenLoopSeed> open_loop;
   int stage1_aim_radius = -1;       //!< direction of the stage I aim radius (-1: none)
   int stage1_aim_radius_rate = -1;  //!< direction of the stage I aim radius rate (-1: none)
+  //! direction of the stage II cutoff's true anomaly on the park orbit (-1: none)
+  int stage2_cutoff_true_anomaly = -1;
   //! dx0/ds: the derivatives of the initial state along the directions (state size x
   //! kTangentWidth), for the columns of the state transition matrix; empty: none.
   Eigen::MatrixXd initial_state;

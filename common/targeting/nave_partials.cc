@@ -41,10 +41,12 @@ bool ScheduleParameter(const ControlDefinition& c, sim::OpenLoopSeed* seed) {
   }
 }
 
-// The stage I aim controls: 1 radius, 2 radius rate, 0 not an aim control.
+// The aim controls: 1 stage I radius, 2 stage I radius rate, 3 the stage II cutoff's true
+// anomaly, 0 not an aim control.
 int AimControl(const ControlDefinition& c) {
   if (c.quantity == ControlQuantity::kStage1AimRadius) return 1;
   if (c.quantity == ControlQuantity::kStage1AimRadiusRate) return 2;
+  if (c.quantity == ControlQuantity::kStage2CutoffTrueAnomaly) return 3;
   return 0;
 }
 
@@ -160,7 +162,7 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   out.jacobian = Eigen::MatrixXd::Constant(m, n, std::numeric_limits<double>::quiet_NaN());
   out.control_covered.assign(spec.controls.size(), false);
   out.constraint_covered.assign(spec.constraints.size(), false);
-  // Per covered control: its schedule seed (aim 0) or its aim kind (1, 2); directions per pass.
+  // Per covered control: its schedule seed (aim 0) or its aim kind (1..3); directions per pass.
   std::vector<sim::OpenLoopSeed> seeds;
   std::vector<int> aims;
   std::vector<Eigen::Index> columns;
@@ -193,6 +195,8 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
           s.stage1_aim_radius = direction;
         } else if (aims[i] == 2) {
           s.stage1_aim_radius_rate = direction;
+        } else if (aims[i] == 3) {
+          s.stage2_cutoff_true_anomaly = direction;
         } else {
           sim::OpenLoopSeed seed = seeds[i];
           seed.direction = direction;

@@ -5,10 +5,10 @@
 //
 // Coverage: every constraint (stage 0's max q, q-alpha and q-beta aggregates and alpha at SRM
 // separation; the park-orbit rows at POI) and the objective (the margin, through the cutoff
-// mass), with respect to the stage 0 rate controls and the stage I aim (radius, radius rate):
-// the variational pass follows the whole flight through the closed-loop guidance. Not covered
-// yet (NaN, marked): the stage II cutoff-true-anomaly control (the aim's jets along the orbit),
-// and the POI rows and objective of a flight that missed its cutoff.
+// mass), with respect to every control: the stage 0 rates, the stage I aim (radius, radius
+// rate) and the stage II cutoff's true anomaly (through the stage II aim's radius, radius rate
+// and speed): the variational pass follows the whole flight through the closed-loop guidance.
+// Not covered (NaN, marked): the POI rows and objective of a flight that missed its cutoff.
 
 #include <Eigen/Dense>
 #include <cstddef>

@@ -33,7 +33,7 @@ void CheckAgainstCentralDifferences(FlightModel model, const std::string& wind_n
   const Evaluation at_x = problem.Evaluate(x);
   ASSERT_TRUE(at_x.ok) << at_x.message;
   EXPECT_EQ(nave.constraints, at_x.constraints);
-  EXPECT_EQ(nave.passes, 2);  // 14 controls covered, 8 per pass
+  EXPECT_EQ(nave.passes, 2);  // 15 controls covered, 8 per pass
   EXPECT_EQ(nave.objective, at_x.objective);
 
   for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
@@ -72,9 +72,10 @@ void CheckAgainstCentralDifferences(FlightModel model, const std::string& wind_n
       "[ measure ] NAVE Jacobian, %s %s: %d entries, %d within 1e-5 relative of "
       "central differences (worst %.1e), %d within their spread\n",
       FlightModelName(model), wind_name.c_str(), covered, by_relative, worst, by_spread);
-  // Every constraint and the objective, against the 12 stage 0 controls and the stage I aim
-  // (radius, radius rate); the stage II cutoff-true-anomaly column is not covered yet.
-  EXPECT_EQ(covered, (static_cast<int>(spec.constraints.size()) + 1) * 14);
+  // Every constraint and the objective, against every control: the 12 stage 0 controls, the
+  // stage I aim (radius, radius rate) and the stage II cutoff's true anomaly.
+  EXPECT_EQ(spec.controls.size(), 15u);
+  EXPECT_EQ(covered, (static_cast<int>(spec.constraints.size()) + 1) * 15);
   std::printf("[ measure ]   park-orbit rows within %.0e only: %d (worst %.1e)\n",
               PartialCheck::kLooseAgreement, check.within_loose, check.worst_loose);
   EXPECT_GE(by_relative, covered * 80 / 100);
