@@ -1,6 +1,6 @@
 // titan-top optimize: maximises the stage II propellant margin of a mission over its targeting
 // controls subject to its constraints (the mission file's "targeting" section), with SQP and
-// finite-difference partials in parallel; a progress line per iteration on stderr, a final
+// finite-difference or NAVE partials in parallel; a progress line per iteration on stderr, a final
 // report (controls, constraints, events, POI, margin), or one JSON object with --json.
 
 #include <chrono>
@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "client/top_commands.h"
 #include "common/mission/mission.h"
 #include "common/sim/flight6dof.h"
+#include "common/targeting/nave_problem.h"
 #include "common/targeting/solution_table.h"
 #include "common/targeting/solver.h"
 #include "common/targeting/trajectory_problem.h"
@@ -34,7 +36,10 @@ int RunOptimize(int argc, const char* const* argv) {
        "relief; default: loads)",
        "NAME"},
       {"seeds", true, "JSON file {\"controls\": {name: value}} (default: the mission's)", "FILE"},
-      {"gradients", true, "central or forward finite differences (default: central)", "NAME"},
+      {"gradients", true,
+       "nave (the variational pass), or central or forward finite differences (default: "
+       "central)",
+       "NAME"},
       {"algorithm", true,
        "slsqp (SQP) or auglag (augmented Lagrangian around L-BFGS, a slower cross-check; "
        "default: slsqp)",
@@ -60,14 +65,13 @@ int RunOptimize(int argc, const char* const* argv) {
       model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof;
   targeting::SolverOptions options;
   const std::string gradients = cl.GetString("gradients", "central");
-  if (gradients == "central") {
+  if (gradients == "central" || gradients == "nave") {
     options.gradients.scheme = targeting::FiniteDifferenceOptions::kCentral;
   } else if (gradients == "forward") {
     options.gradients.scheme = targeting::FiniteDifferenceOptions::kForward;
   } else {
     throw std::invalid_argument("option --gradients: '" + gradients +
-                                "' is not central or forward (nave arrives with the variational "
-                                "equations)");
+                                "' is not nave, central or forward");
   }
   const std::string algorithm = cl.GetString("algorithm", "slsqp");
   if (algorithm == "slsqp") {
@@ -91,6 +95,18 @@ int RunOptimize(int argc, const char* const* argv) {
       mission, form_name == "loads" ? targeting::TargetingForm::kLoads
                                     : targeting::TargetingForm::kClassical);
   const targeting::TrajectoryProblem problem(mission, spec, &wind, model);
+  // NAVE: the variational passes on --threads threads, central differences (the same steps) at
+  // the points the pass does not cover.
+  std::optional<targeting::NaveProblem> nave;
+  if (gradients == "nave") {
+    targeting::NaveProblem::Options o;
+    o.fallback = options.gradients;
+    if (options.gradients.threads > 1) o.parallel_for = targeting::ThreadPerTaskExecutor();
+    nave.emplace(problem, o);
+    options.use_problem_gradients = true;
+    options.problem_gradients_on_request = true;
+  }
+  const targeting::Problem& solved = nave ? static_cast<const targeting::Problem&>(*nave) : problem;
   Eigen::VectorXd seed = problem.Seed();
   if (cl.Has("seeds")) {
     const std::string path = cl.GetString("seeds", "");
@@ -109,7 +125,7 @@ int RunOptimize(int argc, const char* const* argv) {
                  r.iteration, r.objective / kLb, r.max_violation, r.step_norm, r.evaluations,
                  r.elapsed_s);
   };
-  const targeting::SolverSummary summary = targeting::Solve(problem, seed, options);
+  const targeting::SolverSummary summary = targeting::Solve(solved, seed, options);
   const sim::FlightResult flight = problem.Fly(summary.x);
   const Eigen::VectorXd g = targeting::ConstraintValues(spec, mission, flight);
   const std::string termination = targeting::TerminationName(summary.termination);
@@ -122,6 +138,14 @@ int RunOptimize(int argc, const char* const* argv) {
     j["constraints"] = ConstraintRowsJson(constraint_rows);
     j["iterations"] = summary.iterations;
     j["evaluations"] = summary.evaluations;
+    j["gradients"] = gradients;
+    if (nave) {
+      const auto c = nave->counters();
+      j["nave_jacobians"] = c.gradients;
+      j["nave_passes"] = c.passes;
+      j["nave_fallbacks"] = c.fallbacks;
+      j["nave_fallback_trajectories"] = c.fallback_evaluations;
+    }
     j["wall_s"] = summary.wall_s;
     j["termination"] = termination;
     j["termination_message"] = summary.termination_message;
@@ -130,14 +154,21 @@ int RunOptimize(int argc, const char* const* argv) {
     j["condition_after"] = NumberOrNull(summary.condition_after);
     std::cout << j.Dump() << "\n";
   } else {
-    std::printf("Mission %s, wind %s, %s, %s differences\n\n", mission.name().c_str(),
-                wind_file.c_str(), model_name.c_str(), gradients.c_str());
+    std::printf("Mission %s, wind %s, %s, %s\n\n", mission.name().c_str(), wind_file.c_str(),
+                model_name.c_str(), nave ? "NAVE partials" : (gradients + " differences").c_str());
     std::printf("%s: %s\n", termination.c_str(), summary.termination_message.c_str());
     std::printf(
         "%d iterations, %d trajectories, %.1f s; constraint Jacobian condition %.3g -> "
         "%.3g with the scaling\n\n",
         summary.iterations, summary.evaluations, summary.wall_s, summary.condition_before,
         summary.condition_after);
+    if (nave) {
+      const auto c = nave->counters();
+      std::printf(
+          "NAVE: %d Jacobians from %d variational passes; %d points by central differences "
+          "(%d trajectories)\n\n",
+          c.gradients, c.passes, c.fallbacks, c.fallback_evaluations);
+    }
     std::printf("%-26s %14s %14s %14s %14s  %s\n", "control", "seed", "value", "lower", "upper",
                 "unit");
     for (const auto& row : control_rows) {

@@ -82,7 +82,10 @@ int main(int argc, char** argv) {
           "optimize: relative change of the margin that ends the solve (default: the "
           "server's, 1e-8)",
           "X"},
-         {"gradients", true, "optimize: central or forward differences (default: central)", "NAME"},
+         {"gradients", true,
+          "optimize: nave (the variational pass), or central or forward differences (default: "
+          "central)",
+          "NAME"},
          {"optimize", false, "latency: time optimisation requests (with --max-iterations)", ""},
          {"request-id", true,
           "request id (default: <client id>-1); re-sending an id with the "

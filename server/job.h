@@ -60,7 +60,7 @@ struct Job {
   Eigen::VectorXd controls{};
   //! Optimiser options, resolved (0 in the request: the defaults above).
   targeting::FiniteDifferenceOptions::Scheme scheme = targeting::FiniteDifferenceOptions::kCentral;
-  std::string gradient_method = "central";  //!< as reported: "central" or "forward"
+  std::string gradient_method = "central";  //!< as reported: "central", "forward" or "nave"
   int max_iterations = kDefaultMaxIterations;
   double max_time_s = 0.0;  //!< [s] 0: no limit
   double ftol_rel = kDefaultTolerance;

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 #include "common/sim/flight3dof.h"
 #include "common/sim/flight6dof.h"
+#include "common/targeting/nave_problem.h"
 #include "common/targeting/trajectory_problem.h"
 #include "server/result_builder.h"
 #include "server/stoppable_problem.h"
@@ -68,8 +70,22 @@ titan::Result RunOptimisation(
         job.model == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof;
     const targeting::TrajectoryProblem problem(*job.mission, *job.spec, job.wind.get(), model, {},
                                                job.autopilot.get());
-    const StoppableProblem stoppable(problem, *job.stop);
+    targeting::NaveProblem::Options nave_options;
+    nave_options.fallback.scheme = targeting::FiniteDifferenceOptions::kCentral;
+    nave_options.fallback.relative_step = kRelativeStep;
+    nave_options.fallback.threads = std::max(1, pool.size());
+    nave_options.parallel_for = [&pool](int count, const std::function<void(int)>& task) {
+      pool.ParallelFor(count, task);
+    };
+    nave_options.fallback.parallel_for = nave_options.parallel_for;
+    const bool nave = job.gradient_method == "nave";
+    std::optional<targeting::NaveProblem> nave_problem;
+    if (nave) nave_problem.emplace(problem, nave_options);
+    const StoppableProblem stoppable(
+        nave ? static_cast<const targeting::Problem&>(*nave_problem) : problem, *job.stop);
     targeting::SolverOptions options;
+    options.use_problem_gradients = nave;
+    options.problem_gradients_on_request = true;
     options.max_iterations = job.max_iterations;
     options.max_time_s = job.max_time_s;
     options.ftol_rel = job.ftol_rel;

@@ -21,7 +21,9 @@ titan::Result RunSimulation(const Job& job, const std::string& server_id);
 //! The optimisation of job (job.spec set, job.controls the seed): the stage II propellant margin
 //! maximised over the controls subject to the constraints, finite-difference gradients
 //! (job.scheme, steps of kRelativeStep of each control's scale) in pool.size() column
-//! partitions (at least 1) run by pool.ParallelFor (shared with the other running jobs), the
+//! partitions (at least 1) run by pool.ParallelFor (shared with the other running jobs), or with
+//! gradient_method "nave" the NAVE partials (targeting/nave_problem.h: the variational passes on
+//! the same pool, central differences where a point is not covered), the
 //! iteration, time and tolerance limits of the job. `progress` is called on this thread after
 //! every iteration. Stops (within about one trajectory) once job.stop is requested: CANCELLED
 //! with the reason. Otherwise the status maps the solver's termination (OptimisationStatus) and

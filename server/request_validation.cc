@@ -104,7 +104,7 @@ Job ValidateRequest(const titan::TargetingRequest& request, const MissionCatalog
   const std::string& gradient = o.gradient_method();
   if (!gradient.empty() && gradient != "nave" && gradient != "forward" && gradient != "central") {
     Reject("options.gradient_method: unknown method '" + gradient +
-           "' (expected central, forward or empty for central)");
+           "' (expected nave, central, forward or empty for central)");
   }
   if (!job.simulate_only) {
     if (job.spec == nullptr) {
@@ -112,15 +112,16 @@ Job ValidateRequest(const titan::TargetingRequest& request, const MissionCatalog
              "' defines no targeting problem, so it can only be simulated (" +
              missions.TargetingError(request.mission()) + ")");
     }
-    if (gradient == "nave") {
-      Reject(
-          "options.gradient_method: nave is not available yet (the variational equations are "
-          "not implemented; use central or forward finite differences)");
+    if (gradient == "nave" && job.model == "3dof" &&
+        job.spec->form == targeting::TargetingForm::kClassical) {
+      Reject("options.gradient_method: nave is not available for mission '" + request.mission() +
+             "' in 3dof: its targeting problem has the classical form (ideal load relief), "
+             "which has no variational pass; use central or forward finite differences");
     }
   }
   job.scheme = gradient == "forward" ? targeting::FiniteDifferenceOptions::kForward
                                      : targeting::FiniteDifferenceOptions::kCentral;
-  job.gradient_method = gradient == "forward" ? "forward" : "central";
+  job.gradient_method = gradient.empty() ? "central" : gradient;
   if (o.max_iterations() < 0) {
     Reject("options.max_iterations: " + std::to_string(o.max_iterations()) + " is negative");
   }

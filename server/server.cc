@@ -456,8 +456,10 @@ void Server::Work() {
     } else {
       std::ostringstream what;
       what << "request " << job->request_id << ": running optimize (" << job->model << ", "
-           << job->gradient_method << " differences on the shared pool of " << options_.threads
-           << " thread(s), at most " << job->max_iterations << " iterations";
+           << (job->gradient_method == "nave" ? "NAVE partials"
+                                              : job->gradient_method + " differences")
+           << " on the shared pool of " << options_.threads << " thread(s), at most "
+           << job->max_iterations << " iterations";
       if (job->max_time_s > 0.0) what << " and " << job->max_time_s << " s";
       what << ") of mission " << job->mission_name;
       log_.Info(what.str());

@@ -25,6 +25,11 @@ class StoppableProblem final : public targeting::Problem {
   //! The inner problem's evaluation, or ok = false ("the job was asked to stop") once a stop is
   //! requested. Thread-safe as the inner problem is.
   targeting::Evaluation Evaluate(const Eigen::VectorXd& x) const override;
+  bool HasGradients() const override { return inner_.HasGradients(); }
+  //! The inner problem's, or a failed evaluation (zero derivatives) once a stop is requested.
+  bool EvaluateWithGradients(const Eigen::VectorXd& x, targeting::Evaluation* value,
+                             Eigen::VectorXd* d_objective,
+                             Eigen::MatrixXd* d_constraints) const override;
 
  private:
   const targeting::Problem& inner_;

@@ -157,6 +157,15 @@ bool FiniteDifferenceOptions::Validate(std::string* why) const {
   return true;
 }
 
+FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor() {
+  return [](int count, const std::function<void(int)>& task) {
+    std::vector<std::thread> pool;
+    for (int k = 1; k < count; ++k) pool.emplace_back(task, k);
+    if (count > 0) task(0);
+    for (std::thread& t : pool) t.join();
+  };
+}
+
 FiniteDifferenceResult FiniteDifferenceJacobian(const Problem& problem, const Eigen::VectorXd& x,
                                                 const Evaluation& at_x,
                                                 const FiniteDifferenceOptions& options) {

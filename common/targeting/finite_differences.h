@@ -57,6 +57,10 @@ struct FiniteDifferenceOptions {
   bool Validate(std::string* why) const;
 };
 
+//! An executor for FiniteDifferenceOptions::parallel_for (and the NAVE passes): task(0) on the
+//! calling thread, the others on std::threads started for the call and joined before it returns.
+FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor();
+
 //! Jacobian estimate.
 struct FiniteDifferenceResult {
   Eigen::VectorXd d_objective;    //!< d objective / dx_j [objective unit / control unit] (n)

@@ -183,7 +183,7 @@ Entry* Session::Value(const double* u) {
   }
   std::string why;
   try {
-    if (options_.use_problem_gradients) {
+    if (options_.use_problem_gradients && !options_.problem_gradients_on_request) {
       ++evaluations_;
       if (!problem_.EvaluateWithGradients(e.x, &e.value, &e.d_objective, &e.d_constraints)) {
         why = "EvaluateWithGradients returned false";
@@ -220,6 +220,33 @@ Entry* Session::Value(const double* u) {
 
 bool Session::ComputeJacobian(Entry* e) {
   if (e->has_gradient) return true;
+  if (options_.use_problem_gradients) {
+    // On request: the derivatives at a point already evaluated (its cached value is kept).
+    std::string why;
+    try {
+      ++evaluations_;
+      Evaluation again;
+      if (!problem_.EvaluateWithGradients(e->x, &again, &e->d_objective, &e->d_constraints)) {
+        why = "EvaluateWithGradients returned false";
+      } else if (!again.ok) {
+        why = "the evaluation with derivatives failed: " + again.message;
+      } else if (e->d_objective.size() != n_ || e->d_constraints.rows() != m_ ||
+                 e->d_constraints.cols() != n_) {
+        why = "EvaluateWithGradients returned derivatives of the wrong size";
+      } else if (!e->d_objective.allFinite() || !e->d_constraints.allFinite()) {
+        why = "EvaluateWithGradients returned non-finite derivatives";
+      }
+    } catch (const std::exception& ex) {
+      why = std::string("EvaluateWithGradients threw: ") + ex.what();
+    }
+    if (!why.empty()) {
+      Stop(Halt::kFailure,
+           "Jacobian failed (after iteration " + std::to_string(iteration_) + "): " + why);
+      return false;
+    }
+    e->has_gradient = true;
+    return true;
+  }
   try {
     FiniteDifferenceResult fd =
         FiniteDifferenceJacobian(problem_, e->x, e->value, options_.gradients);

@@ -16,7 +16,10 @@
 // Evaluations: one cache entry per point, keyed by the exact u NLopt passes: the problem is
 // evaluated once per distinct point and its Jacobian (finite differences from the cached value,
 // or analytic) once per point where NLopt asks for gradients. With use_problem_gradients every
-// new point is evaluated by EvaluateWithGradients (one trajectory gives value and derivatives).
+// new point is evaluated by EvaluateWithGradients (one trajectory gives value and derivatives),
+// or, with problem_gradients_on_request, by Evaluate, and EvaluateWithGradients is called only
+// where NLopt asks for gradients (its value is not used: the point keeps its cached one).
+// `evaluations` counts every Evaluate and EvaluateWithGradients call.
 //
 // Iterations: NLopt's SLSQP has no iteration callback; iteration k is the k-th new point at
 // which gradients are requested after the first (iteration 0 = the seed). At each one an
@@ -81,6 +84,11 @@ struct SolverOptions {
   bool scale_objective = true;         //!< objective weight (false: 1)
   FiniteDifferenceOptions gradients;   //!< finite differences when not using the problem's
   bool use_problem_gradients = false;  //!< use EvaluateWithGradients (needs HasGradients())
+  //! With use_problem_gradients: every point by Evaluate, and the derivatives by
+  //! EvaluateWithGradients only at the points where the solver asks for them (derivatives that
+  //! cost more than a value: the line search's trial points get none). false: every point by
+  //! EvaluateWithGradients.
+  bool problem_gradients_on_request = false;
   //! Called after every iteration (on the solving thread).
   std::function<void(const IterationReport&)> progress;
   //! Polled in every callback; true stops the solve (kStopped) with the best point so far.

@@ -6,7 +6,8 @@
 # are rejected at once with their message; a cancel stops the running optimisation (CANCELLED,
 # the client exits 4) and the server serves a simulation right after; an interrupted client
 # cancels its optimisation; a client that dies has its optimisation cancelled
-# (cancel_on_disconnect); SIGTERM stops a running optimisation (CANCELLED) and the server exits 0.
+# (cancel_on_disconnect); an optimisation with NAVE partials gives titan-top's; SIGTERM stops
+# a running optimisation (CANCELLED) and the server exits 0.
 # Usage: optimize_test.sh BIN_DIR
 source "$(dirname "$0")/service_lib.sh"
 service_setup "$1" 53
@@ -87,6 +88,44 @@ print("round trip: %s after %d iterations, %d trajectories, margin %.1f lb (tita
       % (r["status"], r["iterations"], r["evaluations"], r["margin_lb"], local["margin_lb"],
          len(progress), iterations[0]["received_s"], r["client"]["round_trip_s"],
          r["timings"]["run_s"]))
+PY
+
+# --- NAVE partials over the service: the same solve as titan-top's with NAVE, which the
+# server's log names
+set +e
+client optimize --client-id on --request-id on-1 --model 3dof --max-iterations 3 \
+  --gradients nave --out "$work/n.json" >/dev/null 2>&1
+rc=$?
+set -e
+[ "$rc" -le 1 ] || fail "optimize --gradients nave exited $rc"
+wait_for_log "on-1: running optimize (3dof, NAVE partials"
+"$bin/client/titan-top" optimize --model 3dof --max-iterations 3 --threads 1 --gradients nave \
+  --json >"$work/nlocal.json" 2>/dev/null || true
+python3 - "$work" <<'PY' || fail "NAVE round-trip checks"
+import json, sys
+w = sys.argv[1]
+r = json.load(open(w + "/n.json"))
+local = json.load(open(w + "/nlocal.json"))
+central = json.load(open(w + "/local.json"))
+def check(ok, what):
+    if not ok:
+        print("FAIL:", what); sys.exit(1)
+check(r["status"] in ("CONVERGED", "NOT_CONVERGED"), "status " + r["status"] + ": " + r["message"])
+check(local["gradients"] == "nave" and local["nave_jacobians"] >= 1 and
+      local["nave_fallbacks"] == 0, "titan-top's NAVE counters %s" % local)
+check(r["iterations"] == local["iterations"], "iterations %d, locally %d"
+      % (r["iterations"], local["iterations"]))
+lc = {c["name"]: c["value"] for c in local["controls"]}
+check(all(abs(c["value"] - lc[c["name"]]) <= 1e-9 * max(1.0, abs(lc[c["name"]]))
+          for c in r["controls"]), "controls differ from titan-top's")
+# NAVE and central differences take the same steps to well within the differences' error.
+check(abs(local["margin_lb"] - central["margin_lb"]) < 0.05, "NAVE margin %.4f lb, central "
+      "%.4f lb after 3 iterations" % (local["margin_lb"], central["margin_lb"]))
+check(r["evaluations"] < central["evaluations"], "NAVE %d evaluations, central %d"
+      % (r["evaluations"], central["evaluations"]))
+print("NAVE round trip: %s after %d iterations, %d evaluations (central %d), margin %.3f lb "
+      "(central %.3f lb)" % (r["status"], r["iterations"], r["evaluations"],
+                             central["evaluations"], r["margin_lb"], central["margin_lb"]))
 PY
 
 # --- the same request id again (same client): answered from the existing job, not run again

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Bad requests are REJECTED at once, with a message naming what is wrong, while a good job
-# runs: unknown mission, an oversized wind, an unknown model, NAVE gradients, a seed. The
-# client exits 2 for each and the good job still ends SIMULATED. A mission that does not load
-# stops the server's start-up with exit 2. Usage: reject_test.sh BIN_DIR
+# runs: unknown mission, an oversized wind, an unknown model, an unknown gradient method, a
+# seed. The client exits 2 for each and the good job still ends SIMULATED. A mission that does
+# not load stops the server's start-up with exit 2. Usage: reject_test.sh BIN_DIR
 source "$(dirname "$0")/service_lib.sh"
 service_setup "$1" 23
 data="$(cd "$(dirname "$0")/../../data" && pwd)"
@@ -36,8 +36,8 @@ expect_rejected "oversized wind" "wind: 2500 rows, more than the 2000 accepted" 
   simulate --wind "$work/big.csv"
 expect_rejected "unknown model" "options.model: unknown model '4dof' (expected 3dof or 6dof)" \
   simulate --model 4dof
-expect_rejected "nave gradients" "options.gradient_method: nave is not available yet" \
-  optimize --gradients nave
+expect_rejected "unknown gradients" "options.gradient_method: unknown method 'adjoint'" \
+  optimize --gradients adjoint
 expect_rejected "control seed" "seeds\[0\] (pitch): unknown control 'pitch'" \
   simulate --seeds pitch=1.5
 

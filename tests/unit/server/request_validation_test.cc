@@ -196,16 +196,18 @@ TEST(RequestValidation, CarriesTheOptimiserOptionsGiven) {
             targeting::FiniteDifferenceOptions::kCentral);
 }
 
-TEST(RequestValidation, RejectsNaveGradientsForAnOptimisation) {
+TEST(RequestValidation, AcceptsNaveGradientsAndRejectsAnUnknownMethodNamingIt) {
   auto r = GoodRequest();
   r.options().simulate_only(false);
   r.options().gradient_method("nave");
-  const std::string e = ErrorOf(r);
-  EXPECT_THAT(e, HasSubstr("options.gradient_method: nave is not available yet"));
-  EXPECT_THAT(e, HasSubstr("use central or forward"));
-  // A simulation ignores the gradient method.
-  r.options().simulate_only(true);
   EXPECT_EQ(ErrorOf(r), "");
+  EXPECT_EQ(ValidateRequest(r, Missions(), kServer).gradient_method, "nave");
+  r.options().gradient_method("adjoint");
+  const std::string e = ErrorOf(r);
+  EXPECT_THAT(e, HasSubstr("options.gradient_method: unknown method 'adjoint'"));
+  EXPECT_THAT(e, HasSubstr("expected nave, central, forward"));
+  r.options().gradient_method("");
+  EXPECT_EQ(ValidateRequest(r, Missions(), kServer).gradient_method, "central");
 }
 
 TEST(RequestValidation, RejectsAnOptimisationOfAMissionWithoutTargetingNamingIt) {

@@ -86,6 +86,34 @@ TEST(Solve, Hs071WithForwardCentralAndAnalyticGradients) {
   }
 }
 
+// Derivatives on request (for derivatives that cost more than a value): every point by
+// Evaluate, EvaluateWithGradients only at the iterates; the same iterates as with derivatives
+// at every point.
+TEST(Solve, Hs071WithAnalyticGradientsOnRequest) {
+  Hs071 every;
+  Hs071 asked;
+  every.set_gradients(true);
+  asked.set_gradients(true);
+  SolverOptions o;
+  o.ftol_rel = 1e-10;
+  o.use_problem_gradients = true;
+  const SolverSummary s_every = Solve(every, Hs071::Seed(), o);
+  o.problem_gradients_on_request = true;
+  const SolverSummary s_asked = Solve(asked, Hs071::Seed(), o);
+  EXPECT_EQ(s_asked.termination, SolverSummary::kConverged) << s_asked.BriefReport();
+  EXPECT_NEAR((s_asked.x - Hs071::Optimum()).cwiseAbs().maxCoeff(), 0.0, 1e-7);
+  ASSERT_EQ(s_asked.history.size(), s_every.history.size());
+  for (std::size_t k = 0; k < s_asked.history.size(); ++k) {
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(s_asked.history[k].x(j), s_every.history[k].x(j)) << k;
+  }
+  // One derivative evaluation per iterate (iteration 0 is the seed), counted with the values.
+  EXPECT_EQ(asked.gradient_calls(), static_cast<int>(s_asked.history.size()));
+  EXPECT_EQ(s_asked.evaluations, asked.calls());
+  EXPECT_EQ(every.gradient_calls(), every.calls());
+  std::cout << "HS071 derivatives on request: " << asked.gradient_calls() << " of " << asked.calls()
+            << " evaluations with derivatives (at every point: " << every.gradient_calls() << ")\n";
+}
+
 // The whole solve is deterministic in the thread count: the same iterates bit for bit.
 TEST(Solve, ParallelGradientsGiveTheSameSolveBitForBit) {
   Hs071 p1;

@@ -35,6 +35,7 @@ class AnalyticProblem : public Problem {
                              Eigen::VectorXd* d_objective,
                              Eigen::MatrixXd* d_constraints) const override {
     if (!gradients_) return false;
+    ++gradient_calls_;
     *value = Evaluate(x);
     d_objective->resize(x.size());
     d_constraints->resize(static_cast<Eigen::Index>(constraints_.size()), x.size());
@@ -49,7 +50,9 @@ class AnalyticProblem : public Problem {
                         Eigen::MatrixXd* dc) const = 0;
 
   void set_gradients(bool on) { gradients_ = on; }
+  //! Evaluate calls, including those EvaluateWithGradients makes.
   int calls() const { return calls_.load(); }
+  int gradient_calls() const { return gradient_calls_.load(); }  //!< EvaluateWithGradients calls
   std::vector<Eigen::VectorXd> points() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return points_;
@@ -68,6 +71,7 @@ class AnalyticProblem : public Problem {
   std::vector<ConstraintInfo> constraints_;
   bool gradients_ = false;
   mutable std::atomic<int> calls_{0};
+  mutable std::atomic<int> gradient_calls_{0};
   mutable std::mutex mutex_;
   mutable std::vector<Eigen::VectorXd> points_;
 };

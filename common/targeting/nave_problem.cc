@@ -1,0 +1,96 @@
+#include "common/targeting/nave_problem.h"
+
+#include <algorithm>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "common/targeting/nave_partials.h"
+
+namespace titan::targeting {
+
+NaveProblem::NaveProblem(const TrajectoryProblem& inner, Options options)
+    : inner_(inner), options_(std::move(options)) {
+  if (inner_.model() == FlightModel::k3Dof && inner_.spec().form == TargetingForm::kClassical) {
+    throw std::invalid_argument(
+        "NAVE partials: the classical 3-DOF form (ideal load relief, alpha = beta = 0) has no "
+        "variational pass; use finite differences");
+  }
+  std::string why;
+  if (!options_.fallback.Validate(&why)) {
+    throw std::invalid_argument("NaveProblem.Options.fallback: " + why);
+  }
+}
+
+NaveProblem::Counters NaveProblem::counters() const {
+  Counters c;
+  c.gradients = gradients_.load();
+  c.passes = passes_.load();
+  c.fallbacks = fallbacks_.load();
+  c.fallback_evaluations = fallback_evaluations_.load();
+  return c;
+}
+
+bool NaveProblem::EvaluateWithGradients(const Eigen::VectorXd& x, Evaluation* value,
+                                        Eigen::VectorXd* d_objective,
+                                        Eigen::MatrixXd* d_constraints) const {
+  ++gradients_;
+  bool covered = false;
+  NavePartials p;
+  try {
+    p = ComputeNavePartials(inner_, x, options_.parallel_for);
+    passes_ += p.passes;
+    covered = p.objective_covered;
+    for (bool c : p.constraint_covered) covered = covered && c;
+    for (bool c : p.control_covered) covered = covered && c;
+  } catch (const std::exception&) {
+    // The pass could not follow this flight (it ended before stage 0 did, or a guidance solve
+    // of the jets failed): the plain evaluation and, if it is usable, finite differences.
+    covered = false;
+  }
+  if (covered) {
+    // A fixed control (lower == upper) has a zero column, as in the finite differences.
+    for (Eigen::Index j = 0; j < p.jacobian.cols(); ++j) {
+      const ControlInfo& c = controls()[static_cast<std::size_t>(j)];
+      if (c.lower == c.upper) {
+        p.jacobian.col(j).setZero();
+        p.jacobian_objective[j] = 0.0;
+      }
+    }
+    *value = Evaluation{};
+    value->objective = p.objective;
+    value->constraints = std::move(p.constraints);
+    *d_objective = std::move(p.jacobian_objective);
+    *d_constraints = std::move(p.jacobian);
+    return true;
+  }
+  ++fallbacks_;
+  *value = inner_.Evaluate(x);
+  ++fallback_evaluations_;
+  const auto n = static_cast<Eigen::Index>(controls().size());
+  const auto m = static_cast<Eigen::Index>(constraints().size());
+  std::string why;
+  if (!CheckEvaluation(*value, static_cast<int>(m), &why)) {
+    // Not usable: the solver reports the evaluation's own failure; the derivatives are sized
+    // but unused.
+    *d_objective = Eigen::VectorXd::Zero(n);
+    *d_constraints = Eigen::MatrixXd::Zero(m, n);
+    return true;
+  }
+  FiniteDifferenceResult fd = FiniteDifferenceJacobian(inner_, x, *value, options_.fallback);
+  fallback_evaluations_ += fd.evaluations;
+  if (!fd.ok) {
+    value->ok = false;
+    value->message =
+        "the finite differences of a point the NAVE pass does not cover failed: " + fd.message;
+    *d_objective = Eigen::VectorXd::Zero(n);
+    *d_constraints = Eigen::MatrixXd::Zero(m, n);
+    return true;
+  }
+  *d_objective = std::move(fd.d_objective);
+  *d_constraints = std::move(fd.d_constraints);
+  return true;
+}
+
+}  // namespace titan::targeting

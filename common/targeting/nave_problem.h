@@ -1,0 +1,67 @@
+#pragma once
+// A trajectory problem whose derivatives come from the NAVE partials (nave_partials.h): the
+// solver's Jacobians from the variational pass of the flight instead of 2n (central) or n
+// (forward) flights of finite differences.
+//
+// Entries the variational pass does not cover are never left out and never silently mixed in:
+// where ComputeNavePartials marks a row or a column as not covered (a flight that missed its
+// cutoff has no POI rows nor objective in jets), that point's whole Jacobian comes from finite
+// differences (`fallback`), and the point is counted in NaveProblem::Counters::fallbacks. A
+// flight the variational pass cannot follow (it ends before stage 0 does) is evaluated by the
+// plain trajectory problem, whose evaluation then says why it failed.
+
+#include <Eigen/Dense>
+#include <atomic>
+#include <vector>
+
+#include "common/targeting/finite_differences.h"
+#include "common/targeting/problem.h"
+#include "common/targeting/trajectory_problem.h"
+
+namespace titan::targeting {
+
+class NaveProblem final : public Problem {
+ public:
+  struct Options {
+    //! Runs the variational passes (one per sim::kTangentWidth controls); empty: one after
+    //! another on the calling thread.
+    FiniteDifferenceOptions::ParallelFor parallel_for;
+    //! The differences of a point NAVE does not cover (see the file comment).
+    FiniteDifferenceOptions fallback;
+  };
+
+  //! What the derivatives cost so far (thread-safe counts).
+  struct Counters {
+    int gradients = 0;             //!< EvaluateWithGradients calls
+    int passes = 0;                //!< variational passes flown
+    int fallbacks = 0;             //!< points whose Jacobian came from finite differences
+    int fallback_evaluations = 0;  //!< trajectories of those differences (and their values)
+  };
+
+  //! inner must outlive this object. Throws std::invalid_argument for the classical 3-DOF form
+  //! (its ideal load relief has no variational pass) or invalid fallback options.
+  NaveProblem(const TrajectoryProblem& inner, Options options);
+
+  const std::vector<ControlInfo>& controls() const override { return inner_.controls(); }
+  const std::vector<ConstraintInfo>& constraints() const override { return inner_.constraints(); }
+  //! The plain trajectory's evaluation (TrajectoryProblem::Evaluate).
+  Evaluation Evaluate(const Eigen::VectorXd& x) const override { return inner_.Evaluate(x); }
+  bool HasGradients() const override { return true; }
+  //! Value and derivatives at x from the variational pass (see the file comment). Always
+  //! returns true; a point that cannot be evaluated is value->ok = false with the reason.
+  bool EvaluateWithGradients(const Eigen::VectorXd& x, Evaluation* value,
+                             Eigen::VectorXd* d_objective,
+                             Eigen::MatrixXd* d_constraints) const override;
+
+  Counters counters() const;
+
+ private:
+  const TrajectoryProblem& inner_;
+  Options options_;
+  mutable std::atomic<int> gradients_{0};
+  mutable std::atomic<int> passes_{0};
+  mutable std::atomic<int> fallbacks_{0};
+  mutable std::atomic<int> fallback_evaluations_{0};
+};
+
+}  // namespace titan::targeting

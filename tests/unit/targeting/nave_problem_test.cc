@@ -1,0 +1,109 @@
+#include "common/targeting/nave_problem.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/targeting/nave_partials.h"
+#include "common/targeting/solver.h"
+#include "tests/unit/sim/bundled_mission.h"
+
+namespace titan::targeting {
+namespace {
+
+using sim::testing_support::Titan4;
+using sim::testing_support::Wind;
+
+NaveProblem::Options CentralFallback() {
+  NaveProblem::Options o;
+  o.fallback.scheme = FiniteDifferenceOptions::kCentral;
+  return o;
+}
+
+// The problem's value is the plain flight's, bit for bit, and its derivatives are the NAVE
+// partials; a fixed control gets a zero column, as in the finite differences.
+TEST(NaveProblem, GivesThePlainValueAndTheNavePartials) {
+  const auto wind = Wind("calm");
+  TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem free_problem(Titan4(), spec, &wind, FlightModel::k3Dof);
+  const Eigen::VectorXd x = free_problem.Seed();
+  const NavePartials partials = ComputeNavePartials(free_problem, x);
+  ASSERT_NE(partials.jacobian.col(1).norm(), 0.0);
+  spec.controls[1].lower = spec.controls[1].upper = x[1];  // pitch_rate_1 fixed at its seed
+  const TrajectoryProblem problem(Titan4(), spec, &wind, FlightModel::k3Dof);
+  const NaveProblem nave(problem, CentralFallback());
+  ASSERT_TRUE(nave.HasGradients());
+
+  Evaluation value;
+  Eigen::VectorXd d_objective;
+  Eigen::MatrixXd d_constraints;
+  ASSERT_TRUE(nave.EvaluateWithGradients(x, &value, &d_objective, &d_constraints));
+  const Evaluation plain = problem.Evaluate(x);
+  ASSERT_TRUE(value.ok) << value.message;
+  EXPECT_EQ(value.objective, plain.objective);
+  EXPECT_EQ(value.constraints, plain.constraints);
+  for (Eigen::Index j = 0; j < d_constraints.cols(); ++j) {
+    if (j == 1) {
+      EXPECT_EQ(d_constraints.col(j).norm(), 0.0);
+      EXPECT_EQ(d_objective[j], 0.0);
+      continue;
+    }
+    EXPECT_EQ(d_constraints.col(j), partials.jacobian.col(j)) << spec.controls[j].name;
+    EXPECT_EQ(d_objective[j], partials.jacobian_objective[j]) << spec.controls[j].name;
+  }
+  const NaveProblem::Counters c = nave.counters();
+  EXPECT_EQ(c.gradients, 1);
+  EXPECT_EQ(c.passes, 2);
+  EXPECT_EQ(c.fallbacks, 0);
+  EXPECT_EQ(c.fallback_evaluations, 0);
+}
+
+TEST(NaveProblem, RejectsTheClassicalThreeDofForm) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4(), TargetingForm::kClassical);
+  const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k3Dof);
+  EXPECT_THAT([&] { const NaveProblem nave(problem, CentralFallback()); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("classical")));
+}
+
+TEST(NaveProblem, RejectsInvalidFallbackOptions) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k3Dof);
+  NaveProblem::Options o = CentralFallback();
+  o.fallback.relative_step = 0.0;
+  EXPECT_THAT([&] { const NaveProblem nave(problem, o); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("fallback")));
+}
+
+// The optimiser with NAVE partials takes the steps it takes with central differences: after
+// five iterations of the 3-DOF calm problem the margins agree to 1e-6 relative (the central
+// differences' own error at steps of 1e-6 of each scale is of that order), with a fraction of
+// the trajectories.
+TEST(NaveProblem, OptimisationFollowsTheCentralDifferenceOne) {
+  const auto wind = Wind("calm");
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, &wind, FlightModel::k3Dof);
+  SolverOptions o;
+  o.max_iterations = 5;
+  o.gradients.scheme = FiniteDifferenceOptions::kCentral;
+  const SolverSummary central = Solve(problem, problem.Seed(), o);
+  const NaveProblem nave(problem, CentralFallback());
+  o.use_problem_gradients = true;
+  o.problem_gradients_on_request = true;
+  const SolverSummary with_nave = Solve(nave, problem.Seed(), o);
+  ASSERT_EQ(with_nave.iterations, central.iterations) << with_nave.BriefReport();
+  EXPECT_NEAR(with_nave.at_x.objective, central.at_x.objective,
+              1e-6 * std::abs(central.at_x.objective));
+  EXPECT_EQ(nave.counters().fallbacks, 0);
+  // Derivatives at every iterate but the last (the iteration limit stops there without them).
+  EXPECT_EQ(nave.counters().gradients, with_nave.iterations);
+  EXPECT_LT(with_nave.evaluations, central.evaluations);
+  std::printf(
+      "[ measure ] 3-DOF calm, 5 iterations: margin %.6f kg (NAVE) against %.6f kg (central), "
+      "%d against %d evaluations\n",
+      with_nave.at_x.objective, central.at_x.objective, with_nave.evaluations, central.evaluations);
+}
+
+}  // namespace
+}  // namespace titan::targeting
