@@ -234,7 +234,36 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   bool in_load_relief(double t) const { return t >= load_relief_start_ && t <= load_relief_end_; }
 
  private:
-  void InvalidateCache() const { cache_t_ = std::numeric_limits<double>::quiet_NaN(); }
+  void InvalidateCache() const {
+    cache_t_ = std::numeric_limits<double>::quiet_NaN();
+    recent_controls_count_ = 0;
+    recent_controls_next_ = 0;
+  }
+
+  // The variational pass evaluates the same stage states as the double step it follows (their
+  // values are the double's when the jets' values are): the autopilot's converged deflections
+  // of the last evaluations are kept for it, within one mode (InvalidateCache clears them).
+  struct RecentControl {
+    double t = 0.0;
+    Eigen::VectorXd x;
+    Eigen::Vector3d control;
+  };
+  static constexpr int kRecentControls = 8;
+  void RememberControl(double t, const Eigen::VectorXd& x, const Eigen::Vector3d& c) const {
+    RecentControl& r = recent_controls_[static_cast<std::size_t>(recent_controls_next_)];
+    r.t = t;
+    r.x = x;
+    r.control = c;
+    recent_controls_next_ = (recent_controls_next_ + 1) % kRecentControls;
+    recent_controls_count_ = std::min(recent_controls_count_ + 1, kRecentControls);
+  }
+  Eigen::Vector3d ConvergedControl(double t, const Eigen::VectorXd& x) const {
+    for (int k = 0; k < recent_controls_count_; ++k) {
+      const RecentControl& r = recent_controls_[static_cast<std::size_t>(k)];
+      if (r.t == t && r.x == x) return r.control;
+    }
+    return Evaluate(t, x).control;
+  }
 
   const Evaluation& CachedEvaluate(double t, const Eigen::VectorXd& x) const {
     if (!(t == cache_t_ && x == cache_x_)) {
@@ -360,6 +389,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     }
     const ThrustLoads th = ThrustAt(engines, mp.cg_B, c, true, false);  // no Jacobians needed
     e.control = c;
+    if (rate_jets_) RememberControl(t, x, c);
     e.max_deflection = th.max_deflection;
     e.limited = th.limited;
 
@@ -403,10 +433,6 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   // solution c0 of the double Evaluate: the residual r(c, x) = c - law(c, x) vanishes there, so
   // dc = -J^-1 dr|c0 with J = dr/dc, the loop's own Newton matrix.
   TangentEvaluation TangentEvaluate(const TangentScalar& t, const TangentVector& x) const {
-    Eigen::VectorXd x0(kStateSize);
-    for (int i = 0; i < kStateSize; ++i) x0[i] = x[i].a;
-    const Evaluation ev = Evaluate(t.a, x0);
-
     TangentEvaluation e;
     e.xdot.resize(kStateSize);
     for (int i = 0; i < kStateSize; ++i) e.xdot[i] = TangentScalar(0.0);
@@ -513,7 +539,10 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
       return TangentVector3(TangentScalar(0.0), -f.z() / m, f.y() / m);
     };
     // The residual at the converged c0, with c held: its derivative along the seeds.
-    const TangentVector3 c0 = TangentConstant(ev.control);
+    Eigen::VectorXd x0(kStateSize);
+    for (int i = 0; i < kStateSize; ++i) x0[i] = x[i].a;
+    const Eigen::Vector3d control = ConvergedControl(t.a, x0);
+    const TangentVector3 c0 = TangentConstant(control);
     const TangentThrustLoads th0 = TangentThrustAt(engines, mp.cg_B, c0, false);
     const TangentVector3 wdot0 = TangentSolveSpd(mp.inertia_B, base_moment + th0.moment_B);
     const TangentVector3 n0 = lateral(aero.force_B + th0.force_B);
@@ -530,7 +559,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
       Kn0[i] = Kn[i].a;
       for (int j = 0; j < 3; ++j) I0(i, j) = mp.inertia_B(i, j).a;
     }
-    const ThrustLoads thd = ThrustAt(engines.values, cg0, ev.control, false);
+    const ThrustLoads thd = ThrustAt(engines.values, cg0, control, false);
     Eigen::Matrix3d lateral_of = Eigen::Matrix3d::Zero();
     lateral_of(1, 2) = -1.0 / m.a;
     lateral_of(2, 1) = 1.0 / m.a;
@@ -541,7 +570,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     for (int i = 0; i < 3; ++i) dr.row(i) = residual[i].v.transpose();
     const Eigen::Matrix<double, 3, kTangentWidth> dc = -J.partialPivLu().solve(dr);
     TangentVector3 c;
-    for (int i = 0; i < 3; ++i) c[i] = TangentScalar(ev.control[i], dc.row(i).transpose());
+    for (int i = 0; i < 3; ++i) c[i] = TangentScalar(control[i], dc.row(i).transpose());
 
     const TangentThrustLoads th = TangentThrustAt(engines, mp.cg_B, c, true);
     const TangentVector3 force_B = aero.force_B + th.force_B;
@@ -581,6 +610,9 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   mutable Evaluation cache_;
   mutable double cache_t_ = std::numeric_limits<double>::quiet_NaN();
   mutable Eigen::VectorXd cache_x_;
+  mutable std::array<RecentControl, kRecentControls> recent_controls_;
+  mutable int recent_controls_next_ = 0;
+  mutable int recent_controls_count_ = 0;
 };
 
 }  // namespace
