@@ -1,13 +1,13 @@
 // titan-top table6: the paper's Table 6 for a mission, with no wind and with a wind: the
 // classical flow (3-DOF optimisation with alpha = beta = 0 over load relief, then the 6-DOF
 // simulation of its controls), the 6-DOF optimisation with finite-difference partials seeded
-// from the 3-DOF optimum, and the 3-DOF optimisation with the q-alpha and q-beta limits (which
-// separates the constraint form from the model). The calm 3-DOF optimisations start from the
-// mission's controls, the windy ones from the calm optimum of the same method (the
-// day-of-launch update of the prelaunch design); each 6-DOF optimisation from the classical
-// 3-DOF optimum of its column turned into rates. A table like the paper's beside its numbers;
-// for every row the mission's constraints (q-alpha and q-beta limits included) judged on its
-// controls flown in 6-DOF, and how fast each optimisation gained its margin. --json prints it
+// from the 3-DOF optimum, the same with NAVE partials, and the 3-DOF optimisation with the q-alpha
+// and q-beta limits (which separates the constraint form from the model). The calm 3-DOF
+// optimisations start from the mission's controls, the windy ones from the calm optimum of the same
+// method (the day-of-launch update of the prelaunch design); each 6-DOF optimisation from the
+// classical 3-DOF optimum of its column turned into rates. A table like the paper's beside its
+// numbers; for every row the mission's constraints (q-alpha and q-beta limits included) judged on
+// its controls flown in 6-DOF, and how fast each optimisation gained its margin. --json prints it
 // all as one object.
 
 #include <chrono>
@@ -25,6 +25,7 @@
 #include "common/gnc/autopilot.h"
 #include "common/sim/autopilot_schedule_design.h"
 #include "common/targeting/classical_controls.h"
+#include "common/targeting/nave_problem.h"
 #include "common/targeting/solution_table.h"
 #include "common/targeting/solver.h"
 #include "common/targeting/trajectory_problem.h"
@@ -55,6 +56,8 @@ struct Cell {
   std::vector<targeting::ConstraintRow> constraints_6dof;
   double worst_in_tolerances = 0.0;  // largest violation / tolerance, 0 when all are met
   std::string worst_name;
+  int nave_passes = -1;     // variational passes (NAVE rows only)
+  int nave_fallbacks = -1;  // points whose Jacobian came from differences (NAVE rows only)
 };
 
 struct Method {
@@ -68,15 +71,18 @@ constexpr Method kMethods[] = {
     {"three_dof_classical", "Three-DOF optimization (alpha = beta = 0)", 2119.0, 2124.4},
     {"six_dof_of_three_dof", "Six-DOF simulation (three-DOF controls)", 2090.2, 2088.7},
     {"six_dof_central", "Six-DOF TOP, finite differencing partials", 2138.5, 2185.2},
+    {"six_dof_nave", "Six-DOF TOP, NAVE partials", 2145.2, kNone},
     {"three_dof_loads", "Three-DOF optimization (q-alpha, q-beta limits)", kNone, kNone},
 };
-constexpr int kMethodCount = 4;
+constexpr int kMethodCount = 5;
+constexpr int kSixDofNave = 3;
+constexpr int kThreeDofLoads = 4;
 
 double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Cell Optimise(const targeting::TrajectoryProblem& problem, const Eigen::VectorXd& seed,
+Cell Optimise(const targeting::Problem& problem, const Eigen::VectorXd& seed,
               targeting::SolverOptions options, const std::string& label) {
   const auto start = std::chrono::steady_clock::now();
   options.clock_s = [start] { return Seconds(start); };
@@ -145,6 +151,10 @@ util::Json CellJson(const Cell& c) {
   util::Json x = util::Json::Array();
   for (Eigen::Index k = 0; k < c.x.size(); ++k) x.push_back(c.x[k]);
   j["x_si"] = std::move(x);
+  if (c.nave_passes >= 0) {
+    j["nave_passes"] = c.nave_passes;
+    j["nave_fallbacks"] = c.nave_fallbacks;
+  }
   return j;
 }
 
@@ -166,7 +176,7 @@ int RunTable6(int argc, const char* const* argv) {
   const util::CommandLine cl(argc, argv, 2, specs);
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top table6 [OPTIONS]\n\n"
-                 "Runs the paper's Table 6 (four optimisations and a simulation in each "
+                 "Runs the paper's Table 6 (five optimisations and a simulation in each "
                  "column; minutes on 2 cores).\n\n"
               << cl.OptionsHelp();
     return 0;
@@ -218,9 +228,25 @@ int RunTable6(int argc, const char* const* argv) {
     Cell& c6 = cells[2][column];
     c6 = Optimise(six, fitted.x, options, "6-DOF from 3-DOF, " + where);
     JudgeIn6Dof(mission, six, &c6);
-    Cell& c3l = cells[3][column];
-    c3l = Optimise(three_loads, column == 0 ? three_loads.Seed() : cells[3][0].x, options,
-                   "3-DOF q-alpha limits, " + where);
+    // The same optimisation with the NAVE partials (central differences at a point the
+    // variational pass does not cover; none did in the runs of docs/validation.md).
+    targeting::NaveProblem::Options nave_options;
+    nave_options.fallback = options.gradients;
+    if (options.gradients.threads > 1) {
+      nave_options.parallel_for = targeting::ThreadPerTaskExecutor();
+    }
+    const targeting::NaveProblem six_nave(six, nave_options);
+    targeting::SolverOptions nave_solver = options;
+    nave_solver.use_problem_gradients = true;
+    nave_solver.problem_gradients_on_request = true;
+    Cell& cn = cells[kSixDofNave][column];
+    cn = Optimise(six_nave, fitted.x, nave_solver, "6-DOF NAVE from 3-DOF, " + where);
+    cn.nave_fallbacks = six_nave.counters().fallbacks;
+    cn.nave_passes = six_nave.counters().passes;
+    JudgeIn6Dof(mission, six, &cn);
+    Cell& c3l = cells[kThreeDofLoads][column];
+    c3l = Optimise(three_loads, column == 0 ? three_loads.Seed() : cells[kThreeDofLoads][0].x,
+                   options, "3-DOF q-alpha limits, " + where);
     JudgeIn6Dof(mission, six, &c3l);
   }
   const double wall = Seconds(start);
@@ -273,8 +299,6 @@ int RunTable6(int argc, const char* const* argv) {
                 Figure(cells[m][0].margin_lb).c_str(), Figure(kMethods[m].paper_calm_lb).c_str(),
                 Figure(cells[m][1].margin_lb).c_str(), Figure(kMethods[m].paper_wind_lb).c_str());
   }
-  std::printf("%-48s %10s %10s %10s %10s\n", "Six-DOF TOP, NAVE partials", "-", "2145.2", "-",
-              "N/A");
   std::printf(
       "\nEach method's controls flown in 6-DOF against the mission's constraints (q-alpha and "
       "q-beta limits included):\n\n");

@@ -55,8 +55,8 @@ try:
     for row in nave:
         if int(row[2]) == 0 or row[5] != "0":
             problems.append("report: NAVE partials, %s %s: %s entries, %s disagree" % (row[0], row[1], row[2], row[5]))
-    if "Six-DOF TOP, NAVE partials | not yet available" not in text:
-        problems.append("report: Table 6 does not say NAVE partials are not yet available")
+    if not re.search(r"^\| Six-DOF TOP, NAVE partials \| [0-9]+\.[0-9] \| 2145\.2 \| [0-9]+\.[0-9] \|", text, re.M):
+        problems.append("report: Table 6 has no NAVE row with margins")
     if "## Figures" not in text:
         problems.append("report: no Figures section")
     for stem in FIGURES:

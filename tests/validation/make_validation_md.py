@@ -208,6 +208,21 @@ paper = [
     ("upper_stage_separation", "Stage II-upper-stage separation", 540.095),
 ]
 
+def nave_sentence(rows):
+    """The NAVE row against the finite-difference row of Table 6."""
+    n, c = rows["six_dof_nave"], rows["six_dof_central"]
+    speed = ["%.1f" % (c[k]["wall_s"] / n[k]["wall_s"]) if n[k]["wall_s"] > 0 else "-"
+             for k in ("calm", "wind")]
+    return ("- NAVE partials (the paper's last row): %.1f / %.1f lb against %.1f / %.1f lb with central\n"
+            "  differences (the paper: 2145.2 against 2138.5 lb with no wind), in %d / %d iterations against\n"
+            "  %d / %d and %.1f / %.1f s against %.1f / %.1f s of wall time: %s / %s times faster (the paper:\n"
+            "  over four times). Every NAVE Jacobian came from the variational pass (%d / %d points by\n"
+            "  differences)."
+            % (n["calm"]["margin_lb"], n["wind"]["margin_lb"], c["calm"]["margin_lb"], c["wind"]["margin_lb"],
+               n["calm"]["iterations"], n["wind"]["iterations"], c["calm"]["iterations"], c["wind"]["iterations"],
+               n["calm"]["wall_s"], n["wind"]["wall_s"], c["calm"]["wall_s"], c["wind"]["wall_s"],
+               speed[0], speed[1], n["calm"].get("nave_fallbacks", -1), n["wind"].get("nave_fallbacks", -1)))
+
 def table6_section(t, same_controls_gap):
     """The Table 6 section from `titan-top table6 --json`."""
     rows = {r["key"]: r for r in t["rows"]}
@@ -216,14 +231,14 @@ def table6_section(t, same_controls_gap):
         return "-" if v is None else "%.1f" % v
 
     out = ["", "## Table 6: optimisation performance", "",
-           "`titan-top table6` (severe wind for the windy column; SQP, central differences with",
-           "steps of 1e-6 of each control's scale, 2 threads; %.0f s in all on this machine)." % t["wall_s"],
+           "`titan-top table6` (severe wind for the windy column; SQP with central differences of",
+           "steps of 1e-6 of each control's scale, or with the NAVE partials; 2 threads; %.0f s in all" % t["wall_s"],
+           "on this machine).",
            "Stage II propellant margin, lb; every figure is a **check** (nothing was tuned to it):", "",
            "| method | no winds | paper | with winds | paper |", "|---|---|---|---|---|"]
     for r in t["rows"]:
         out.append("| %s | %.1f | %s | %.1f | %s |" % (r["name"], r["calm"]["margin_lb"], fig(r["paper_calm_lb"]),
                                                        r["wind"]["margin_lb"], fig(r["paper_wind_lb"])))
-    out.append("| Six-DOF TOP, NAVE partials | not yet available | 2145.2 | not yet available | N/A |")
     out += ["", "How each ran, and every method's controls flown in 6-DOF against the mission's",
             "constraints (the q-alpha and q-beta limits included; the classical rows are optimised",
             "without them). \"95 %\" is the first iteration whose margin is within 5 % of the gain",
@@ -292,7 +307,7 @@ def table6_section(t, same_controls_gap):
                rows["three_dof_loads"]["calm"]["iterations"], rows["three_dof_loads"]["wind"]["iterations"],
                rows["six_dof_central"]["calm"]["iteration_95_margin"], rows["six_dof_central"]["calm"]["iterations"],
                rows["six_dof_central"]["wind"]["iteration_95_margin"], rows["six_dof_central"]["wind"]["iterations"]),
-            "- NAVE partials (the paper's last row): not yet available."]
+            nave_sentence(rows)]
     return out, rows
 
 kinds = {
@@ -310,8 +325,8 @@ L = ["# Validation and calibration against the paper", "",
      "Written by `titan-top dossier` (through `tests/validation/make_validation_md.py`) from `titan-top simulate --json`",
      "(calm wind at 0.5 s and 0.04 s, and the bundled severe wind). The calibration is made on the",
      "3-DOF flight (issue of the mission data); the 6-DOF flight (the default) flies the same",
-     "controls. Table 6 below runs the optimiser with finite differences; the NAVE partials (their",
-     "section below) are not yet driving the optimiser, so Table 6 has no NAVE row yet.", ""]
+     "controls. Table 6 below runs the optimiser with finite differences and with the NAVE partials",
+     "(their section below).", ""]
 if args.quick:
     L += ["**Quick run** (`--quick`): Table 6 with at most %d iterations per optimisation, so its"
           % max_iterations,
