@@ -154,155 +154,219 @@ SolveOutcome<S> Stop(SolveStatus status, int iterations, const Vec3<S>& r_f, con
   return out;
 }
 
-// The solve of SolveSteering (see there) on scalar S: double, or jets for its derivatives. Every
-// branch is decided on values, so jets iterate exactly as doubles do and their derivatives are
-// those of the iteration as executed.
-// extra_iterations: iterations taken after convergence (the jets' derivatives converge to the
-// fixed point's, the implicit-function derivative, while the values move within the tolerance).
+// The inputs of one solve on scalar S, with what is computed from them once.
 template <typename S>
-SolveOutcome<S> SolveCore(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>& v0, double ve,
-                          const S& tau, const S& t_available, double mu, bool speed_aim,
-                          const SteeringSolverOptions& options, int extra_iterations = 0) {
-  int converged_at = 0;
-  using std::abs;
+struct SolveInputs {
+  AimOf<S> aim;
+  Vec3<S> r0, v0;
+  double ve = 0.0;
+  S tau, t_available;
+  double mu = 0.0;
+  bool speed_aim = false;
+  Vec3<S> g0;
+  S horizontal_speed;
+};
+
+template <typename S>
+SolveInputs<S> MakeInputs(const AimOf<S>& aim, const Vec3<S>& r0, const Vec3<S>& v0, double ve,
+                          const S& tau, const S& t_available, double mu, bool speed_aim) {
+  using std::sqrt;
+  SolveInputs<S> in{aim, r0, v0, ve, tau, t_available, mu, speed_aim, {}, {}};
+  in.g0 = PointMassGravity(r0, mu);
+  in.horizontal_speed =
+      speed_aim ? S(sqrt(aim.speed * aim.speed - aim.radius_rate * aim.radius_rate)) : S(0.0);
+  return in;
+}
+
+// What one iteration carries to the next: the predicted cutoff state, the biases of the
+// linearised law and (for a speed aim) the velocity to be gained of the time to go.
+template <typename S>
+struct IterationState {
+  Vec3<S> r_f, v_f, v_bias, r_bias, v_go;
+};
+inline constexpr int kIterationStateSize = 15;
+
+// One iteration from state z: the next state and the law it solves for, or a stop (status
+// other than kConverged, which here means "the iteration completed"; next.r_f and next.v_f
+// then hold the cutoff state the stop reports).
+template <typename S>
+struct IterationOutcome {
+  SolveStatus status = SolveStatus::kConverged;
+  IterationState<S> next;
+  Vec3<S> lambda, lambda_dot;
+  S k, t_go;
+  bool propellant_limited = false;  // the velocity to be gained needed more burn than available
+  bool converged = false;           // every change and miss within the tolerances
+};
+
+template <typename S>
+IterationOutcome<S> Iterate(const SolveInputs<S>& in, const IterationState<S>& z,
+                            const SteeringSolverOptions& options) {
   using std::expm1;
   using std::sqrt;
   const GaussLegendreRule& rule = kGaussLegendreRule;
-  const Eigen::Vector3d& n = aim.n;
-  const Vec3<S> g0 = PointMassGravity(r0, mu);
-  const S horizontal_speed =
-      speed_aim ? S(sqrt(aim.speed * aim.speed - aim.radius_rate * aim.radius_rate)) : S(0.0);
+  const Eigen::Vector3d& n = in.aim.n;
+  const AimOf<S>& aim = in.aim;
+  const S& tau = in.tau;
+  const double ve = in.ve;
+  IterationOutcome<S> out;
+  out.next = z;
+  const auto stop = [&out](SolveStatus status) {
+    out.status = status;
+    return out;
+  };
+  // Time to go: the burn to depletion is fixed; a speed aim burns for the ideal velocity gain
+  // (here from the previous iterate, limited to the burn available; checked again below).
+  S t_go = in.t_available;
+  if (in.speed_aim) {
+    t_go = Min(S(-tau * expm1(-Norm(z.v_go) / ve)), in.t_available);
+    if (!(Val(t_go) > 0.0)) return stop(SolveStatus::kNoSolution);
+    if (!(Val(t_go) < Val(tau))) return stop(SolveStatus::kInsufficientPropellant);
+  }
+  ThrustIntegralsOf<S> ti = Integrals(ve, tau, t_go);
 
+  // Gravity varying linearly in time from the current to the predicted cutoff position.
+  const Vec3<S> g_f = PointMassGravity(z.r_f, in.mu);
+  Vec3<S> v_grav = (0.5 * t_go) * (in.g0 + g_f);
+  Vec3<S> r_grav = (t_go * t_go) * (in.g0 / 3.0 + g_f / 6.0);
+
+  // Aim geometry at the predicted cutoff point: radial and downrange directions in the plane.
+  const Vec3<S> r_in_plane = z.r_f - z.r_f.dot(n.cast<S>()) * n.cast<S>();
+  if (!(Val(Norm(r_in_plane)) > 0.0)) return stop(SolveStatus::kNoSolution);
+  const Vec3<S> rhat = r_in_plane / Norm(r_in_plane);
+  const Vec3<S> dhat = n.cast<S>().cross(rhat);
+
+  // Velocity to be gained (with the bias of the previous iteration).
+  Vec3<S> v_go;
+  if (in.speed_aim) {
+    v_go = in.horizontal_speed * dhat + aim.radius_rate * rhat - in.v0 - v_grav + z.v_bias;
+  } else {
+    // Downrange speed w free: |a + w dhat| = L.
+    const Vec3<S> a = aim.radius_rate * rhat - in.v0 - v_grav + z.v_bias;
+    const S ad = a.dot(dhat);
+    const S discriminant = ad * ad - a.squaredNorm() + ti.l * ti.l;
+    if (!(Val(discriminant) >= 0.0)) return stop(SolveStatus::kNoSolution);
+    v_go = a + (-ad + sqrt(discriminant)) * dhat;
+  }
+  out.next.v_go = v_go;
+  const S v_go_norm = Norm(v_go);
+  if (!(Val(v_go_norm) > 0.0)) return stop(SolveStatus::kNoSolution);
+  if (in.speed_aim) {
+    // The burn the velocity to be gained asks for. The early iterates (from the cold start's
+    // cutoff point above the current position) overestimate it, so a burn longer than the
+    // one available is clamped to it and the iteration goes on: only a solve that still
+    // needs more at its end is short of propellant (below).
+    const S t_needed = -tau * expm1(-v_go_norm / ve);
+    if (!(Val(t_needed) < Val(tau))) return stop(SolveStatus::kInsufficientPropellant);
+    out.propellant_limited = Val(t_needed) > Val(in.t_available);
+    t_go = Min(t_needed, in.t_available);
+    ti = Integrals(ve, tau, t_go);
+    r_grav = (t_go * t_go) * (in.g0 / 3.0 + g_f / 6.0);
+    v_grav = (0.5 * t_go) * (in.g0 + g_f);
+  }
+  const Vec3<S> lambda = v_go / v_go_norm;
+  const S k = ti.j / ti.l;
+
+  // Position to be gained: radial and out-of-plane parts from the aim, downrange part free
+  // and chosen so that lambda . r_go = S (lambda_dot perpendicular to lambda).
+  Vec3<S> r_go = aim.radius * rhat - in.r0 - in.v0 * t_go - r_grav + z.r_bias;
+  const S lambda_downrange = lambda.dot(dhat);
+  if (!(Val(lambda_downrange) > kMinDownrangeCosine)) return stop(SolveStatus::kNoSolution);
+  r_go -= r_go.dot(dhat) * dhat;
+  r_go += ((ti.s - lambda.dot(r_go)) / lambda_downrange) * dhat;
+  const S denominator = ti.q - ti.s * k;
+  const Vec3<S> lambda_dot = (r_go - ti.s * lambda) / denominator;
+  if (!Finite3(lambda_dot)) return stop(SolveStatus::kNoSolution);
+
+  // Exact contribution of the normalised law; the bias corrects the linearised one.
+  Vec3<S> v_thrust;
+  Vec3<S> r_thrust;
+  ExactThrustIntegrals(rule, ve, tau, t_go, lambda, lambda_dot, k, v_thrust, r_thrust);
+  out.next.v_bias = ti.l * lambda - v_thrust;
+  out.next.r_bias = r_go - r_thrust;
+
+  // Predicted cutoff state and its miss.
+  const Vec3<S> r_f_new = in.r0 + in.v0 * t_go + r_grav + r_thrust;
+  const Vec3<S> v_f_new = in.v0 + v_grav + v_thrust;
+  const double position_change = Val(Norm(Vec3<S>(r_f_new - z.r_f)));
+  const double velocity_change = Val(Norm(Vec3<S>(v_f_new - z.v_f)));
+  out.next.r_f = r_f_new;
+  out.next.v_f = v_f_new;
+  out.lambda = lambda;
+  out.lambda_dot = lambda_dot;
+  out.k = k;
+  out.t_go = t_go;
+  if (!Finite3(r_f_new) || !Finite3(v_f_new)) return stop(SolveStatus::kNoSolution);
+  const S radius_f = Norm(r_f_new);
+  const double radius_miss = Val(radius_f - aim.radius);
+  const double radius_rate_miss = Val(r_f_new.dot(v_f_new) / radius_f - aim.radius_rate);
+  const double speed_miss = in.speed_aim ? Val(Norm(v_f_new) - aim.speed) : 0.0;
+  const double plane_position_miss = Val(r_f_new.dot(n.cast<S>()));
+  const double plane_velocity_miss = Val(v_f_new.dot(n.cast<S>()));
+  out.converged = position_change <= options.position_tolerance &&
+                  velocity_change <= options.velocity_tolerance &&
+                  std::abs(radius_miss) <= options.position_tolerance &&
+                  std::abs(plane_position_miss) <= options.position_tolerance &&
+                  std::abs(radius_rate_miss) <= options.velocity_tolerance &&
+                  std::abs(speed_miss) <= options.velocity_tolerance &&
+                  std::abs(plane_velocity_miss) <= options.velocity_tolerance;
+  return out;
+}
+
+// The solve of SolveSteering (see there) on scalar S: double, or jets for its derivatives. Every
+// branch is decided on values, so jets iterate exactly as doubles do and their derivatives are
+// those of the iteration as executed. *last_state (if not null) gets the state the converged
+// iteration started from (the fixed point within the tolerances).
+template <typename S>
+SolveOutcome<S> SolveCore(const SolveInputs<S>& in, const SteeringSolverOptions& options,
+                          IterationState<S>* last_state = nullptr) {
+  const Eigen::Vector3d& n = in.aim.n;
   // Cold start from the state alone: the cutoff position is first taken at the aim radius above
   // the current position projected into the target plane, no bias.
-  Vec3<S> r_in_plane = r0 - r0.dot(n.cast<S>()) * n.cast<S>();
-  if (!(Val(Norm(r_in_plane)) > 0.0)) return Stop(SolveStatus::kNoSolution, 0, r0, v0);
-  Vec3<S> r_f = aim.radius * (r_in_plane / Norm(r_in_plane));
-  Vec3<S> v_f = v0;
-  Vec3<S> v_bias = Vec3<S>::Zero();
-  Vec3<S> r_bias = Vec3<S>::Zero();
-  Vec3<S> v_go = Vec3<S>::Zero();
-  if (speed_aim) {
-    const Vec3<S> rhat = r_f / Norm(r_f);
+  const Vec3<S> r_in_plane = in.r0 - in.r0.dot(n.cast<S>()) * n.cast<S>();
+  if (!(Val(Norm(r_in_plane)) > 0.0)) return Stop(SolveStatus::kNoSolution, 0, in.r0, in.v0);
+  IterationState<S> z;
+  z.r_f = in.aim.radius * (r_in_plane / Norm(r_in_plane));
+  z.v_f = in.v0;
+  z.v_bias = Vec3<S>::Zero();
+  z.r_bias = Vec3<S>::Zero();
+  z.v_go = Vec3<S>::Zero();
+  if (in.speed_aim) {
+    const Vec3<S> rhat = z.r_f / Norm(z.r_f);
     const Vec3<S> dhat = n.cast<S>().cross(rhat);
-    v_go = horizontal_speed * dhat + aim.radius_rate * rhat - v0;
+    z.v_go = in.horizontal_speed * dhat + in.aim.radius_rate * rhat - in.v0;
   }
 
   bool propellant_limited = false;  // the last iterate needed more burn than available
-  for (int iteration = 1; iteration <= options.max_iterations + extra_iterations; ++iteration) {
-    // Time to go: the burn to depletion is fixed; a speed aim burns for the ideal velocity gain
-    // (here from the previous iterate, limited to the burn available; checked again below).
-    S t_go = t_available;
-    if (speed_aim) {
-      t_go = Min(S(-tau * expm1(-Norm(v_go) / ve)), t_available);
-      if (!(Val(t_go) > 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
-      if (!(Val(t_go) < Val(tau))) {
-        return Stop(SolveStatus::kInsufficientPropellant, iteration, r_f, v_f);
-      }
+  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    IterationOutcome<S> it = Iterate(in, z, options);
+    if (it.status != SolveStatus::kConverged) {
+      return Stop(it.status, iteration, it.next.r_f, it.next.v_f);
     }
-    ThrustIntegralsOf<S> ti = Integrals(ve, tau, t_go);
-
-    // Gravity varying linearly in time from the current to the predicted cutoff position.
-    const Vec3<S> g_f = PointMassGravity(r_f, mu);
-    Vec3<S> v_grav = (0.5 * t_go) * (g0 + g_f);
-    Vec3<S> r_grav = (t_go * t_go) * (g0 / 3.0 + g_f / 6.0);
-
-    // Aim geometry at the predicted cutoff point: radial and downrange directions in the plane.
-    r_in_plane = r_f - r_f.dot(n.cast<S>()) * n.cast<S>();
-    if (!(Val(Norm(r_in_plane)) > 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
-    const Vec3<S> rhat = r_in_plane / Norm(r_in_plane);
-    const Vec3<S> dhat = n.cast<S>().cross(rhat);
-
-    // Velocity to be gained (with the bias of the previous iteration).
-    if (speed_aim) {
-      v_go = horizontal_speed * dhat + aim.radius_rate * rhat - v0 - v_grav + v_bias;
-    } else {
-      // Downrange speed w free: |a + w dhat| = L.
-      const Vec3<S> a = aim.radius_rate * rhat - v0 - v_grav + v_bias;
-      const S ad = a.dot(dhat);
-      const S discriminant = ad * ad - a.squaredNorm() + ti.l * ti.l;
-      if (!(Val(discriminant) >= 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
-      v_go = a + (-ad + sqrt(discriminant)) * dhat;
-    }
-    const S v_go_norm = Norm(v_go);
-    if (!(Val(v_go_norm) > 0.0)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
-    if (speed_aim) {
-      // The burn the velocity to be gained asks for. The early iterates (from the cold start's
-      // cutoff point above the current position) overestimate it, so a burn longer than the
-      // one available is clamped to it and the iteration goes on: only a solve that still
-      // needs more at its end is short of propellant (below).
-      const S t_needed = -tau * expm1(-v_go_norm / ve);
-      if (!(Val(t_needed) < Val(tau))) {
-        return Stop(SolveStatus::kInsufficientPropellant, iteration, r_f, v_f);
-      }
-      propellant_limited = Val(t_needed) > Val(t_available);
-      t_go = Min(t_needed, t_available);
-      ti = Integrals(ve, tau, t_go);
-      r_grav = (t_go * t_go) * (g0 / 3.0 + g_f / 6.0);
-      v_grav = (0.5 * t_go) * (g0 + g_f);
-    }
-    const Vec3<S> lambda = v_go / v_go_norm;
-    const S k = ti.j / ti.l;
-
-    // Position to be gained: radial and out-of-plane parts from the aim, downrange part free
-    // and chosen so that lambda . r_go = S (lambda_dot perpendicular to lambda).
-    Vec3<S> r_go = aim.radius * rhat - r0 - v0 * t_go - r_grav + r_bias;
-    const S lambda_downrange = lambda.dot(dhat);
-    if (!(Val(lambda_downrange) > kMinDownrangeCosine)) {
-      return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
-    }
-    r_go -= r_go.dot(dhat) * dhat;
-    r_go += ((ti.s - lambda.dot(r_go)) / lambda_downrange) * dhat;
-    const S denominator = ti.q - ti.s * k;
-    const Vec3<S> lambda_dot = (r_go - ti.s * lambda) / denominator;
-    if (!Finite3(lambda_dot)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
-
-    // Exact contribution of the normalised law; the bias corrects the linearised one.
-    Vec3<S> v_thrust;
-    Vec3<S> r_thrust;
-    ExactThrustIntegrals(rule, ve, tau, t_go, lambda, lambda_dot, k, v_thrust, r_thrust);
-    v_bias = ti.l * lambda - v_thrust;
-    r_bias = r_go - r_thrust;
-
-    // Predicted cutoff state and its miss.
-    const Vec3<S> r_f_new = r0 + v0 * t_go + r_grav + r_thrust;
-    const Vec3<S> v_f_new = v0 + v_grav + v_thrust;
-    const double position_change = Val(Norm(Vec3<S>(r_f_new - r_f)));
-    const double velocity_change = Val(Norm(Vec3<S>(v_f_new - v_f)));
-    r_f = r_f_new;
-    v_f = v_f_new;
-    if (!Finite3(r_f) || !Finite3(v_f)) return Stop(SolveStatus::kNoSolution, iteration, r_f, v_f);
-    const S radius_f = Norm(r_f);
-    const double radius_miss = Val(radius_f - aim.radius);
-    const double radius_rate_miss = Val(r_f.dot(v_f) / radius_f - aim.radius_rate);
-    const double speed_miss = speed_aim ? Val(Norm(v_f) - aim.speed) : 0.0;
-    const double plane_position_miss = Val(r_f.dot(n.cast<S>()));
-    const double plane_velocity_miss = Val(v_f.dot(n.cast<S>()));
-    const bool converged = position_change <= options.position_tolerance &&
-                           velocity_change <= options.velocity_tolerance &&
-                           std::abs(radius_miss) <= options.position_tolerance &&
-                           std::abs(plane_position_miss) <= options.position_tolerance &&
-                           std::abs(radius_rate_miss) <= options.velocity_tolerance &&
-                           std::abs(speed_miss) <= options.velocity_tolerance &&
-                           std::abs(plane_velocity_miss) <= options.velocity_tolerance;
-    if (converged && converged_at == 0) converged_at = iteration;
-    if (converged_at == 0 && iteration == options.max_iterations) break;
-    if (converged_at > 0 && iteration >= converged_at + extra_iterations) {
+    propellant_limited = it.propellant_limited;
+    if (it.converged) {
+      if (last_state != nullptr) *last_state = z;
       SolveOutcome<S> out;
       out.status = SolveStatus::kConverged;
-      out.iterations = converged_at;
-      out.lambda = lambda;
-      out.lambda_dot = lambda_dot;
-      out.k = k;
-      out.t_go = t_go;
-      out.r_f = r_f;
-      out.v_f = v_f;
+      out.iterations = iteration;
+      out.lambda = it.lambda;
+      out.lambda_dot = it.lambda_dot;
+      out.k = it.k;
+      out.t_go = it.t_go;
+      out.r_f = it.next.r_f;
+      out.v_f = it.next.v_f;
       return out;
+    }
+    z = std::move(it.next);
+    if (iteration == options.max_iterations) {
+      return Stop(
+          propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
+          options.max_iterations, z.r_f, z.v_f);
     }
   }
   return Stop(
       propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
-      options.max_iterations, r_f, v_f);
+      options.max_iterations, z.r_f, z.v_f);
 }
 
 // The parameters of a converged outcome at solve time t (SteeringParameters or its jets).
@@ -452,8 +516,10 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
   const double tau = performance.mass / performance.mass_flow;
   const AimOf<double> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
   // t_available may be +infinity for a speed aim.
-  const SolveOutcome<double> r = SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau,
-                                           burnout_time - t, mu, !burn_to_depletion, options);
+  const SolveOutcome<double> r =
+      SolveCore(MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t,
+                           mu, !burn_to_depletion),
+                options);
   SteeringSolution solution;
   solution.status = r.status;
   solution.iterations = r.iterations;
@@ -496,6 +562,74 @@ SteeringParameters Values(const TangentSteeringParameters& p) {
 
 }  // namespace
 
+// The entries of an iteration state, 0..kIterationStateSize-1 (r_f, v_f, v_bias, r_bias, v_go).
+template <typename S>
+S& StateEntry(IterationState<S>& z, int i) {
+  Vec3<S>* parts[] = {&z.r_f, &z.v_f, &z.v_bias, &z.r_bias, &z.v_go};
+  return (*parts[i / 3])[i % 3];
+}
+
+IterationState<SteeringJet> ConstantState(IterationState<double> z) {
+  IterationState<SteeringJet> out;
+  for (int i = 0; i < kIterationStateSize; ++i) StateEntry(out, i) = StateEntry(z, i);
+  return out;
+}
+
+// The inputs' values alone (no derivatives).
+SolveInputs<SteeringJet> ValuesOnly(const SolveInputs<SteeringJet>& in) {
+  SolveInputs<SteeringJet> out = in;
+  for (SteeringJet* j : {&out.aim.radius, &out.aim.radius_rate, &out.aim.speed, &out.tau,
+                         &out.t_available, &out.horizontal_speed}) {
+    *j = SteeringJet(j->a);
+  }
+  for (Vec3<SteeringJet>* v : {&out.r0, &out.v0, &out.g0}) {
+    for (int i = 0; i < 3; ++i) (*v)[i] = SteeringJet((*v)[i].a);
+  }
+  return out;
+}
+
+// The implicit-function derivative of the solve at its fixed point z* (the state its converged
+// iteration started from): with the iteration z' = F(z, x), dz = (I - F_z)^-1 F_x dx, F_z from
+// two passes of one iteration with the state seeded (8 entries each), F_x dx from one with the
+// inputs' jets, and the law's parameters from one more iteration at (z*, dz). Four iterations in
+// jets instead of iterating the derivatives to convergence. False if an iteration at z* stops
+// (it did not in the double solve, so only at a degenerate point).
+bool FixedPointDerivative(const SolveInputs<SteeringJet>& in,
+                          const IterationState<double>& fixed_point,
+                          const SteeringSolverOptions& options, SolveOutcome<SteeringJet>* out) {
+  constexpr int n = kIterationStateSize;
+  constexpr int w = math::kTangentWidth;
+  const SolveInputs<SteeringJet> values = ValuesOnly(in);
+  Eigen::Matrix<double, n, n> F_z;
+  for (int block = 0; block < n; block += w) {
+    IterationState<SteeringJet> z = ConstantState(fixed_point);
+    for (int k = 0; k < w && block + k < n; ++k) StateEntry(z, block + k).v[k] = 1.0;
+    IterationOutcome<SteeringJet> it = Iterate(values, z, options);
+    if (it.status != SolveStatus::kConverged) return false;
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < w && block + k < n; ++k) F_z(i, block + k) = StateEntry(it.next, i).v[k];
+    }
+  }
+  IterationOutcome<SteeringJet> it = Iterate(in, ConstantState(fixed_point), options);
+  if (it.status != SolveStatus::kConverged) return false;
+  Eigen::Matrix<double, n, w> F_x;
+  for (int i = 0; i < n; ++i) F_x.row(i) = StateEntry(it.next, i).v.transpose();
+  const Eigen::Matrix<double, n, w> dz =
+      (Eigen::Matrix<double, n, n>::Identity() - F_z).partialPivLu().solve(F_x);
+  IterationState<SteeringJet> z = ConstantState(fixed_point);
+  for (int i = 0; i < n; ++i) StateEntry(z, i).v = dz.row(i).transpose();
+  it = Iterate(in, z, options);
+  if (it.status != SolveStatus::kConverged) return false;
+  out->status = SolveStatus::kConverged;
+  out->lambda = it.lambda;
+  out->lambda_dot = it.lambda_dot;
+  out->k = it.k;
+  out->t_go = it.t_go;
+  out->r_f = it.next.r_f;
+  out->v_f = it.next.v_f;
+  return true;
+}
+
 TangentSteeringSolution SolveSteeringTangent(
     const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
     const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,
@@ -512,25 +646,24 @@ TangentSteeringSolution SolveSteeringTangent(
                          options);
   const SteeringJet tau = mass / mass_flow;
   const AimOf<SteeringJet> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
-  // Beyond convergence, the jets iterate on until their derivatives are the fixed point's (the
-  // implicit-function derivative of the solve, which is what the flight's partials see: the
-  // iteration count itself is a step function of the state); the values are then set back to
-  // the double solve's, which the flight flies.
-  constexpr int kDerivativeIterations = 12;
-  SolveOutcome<SteeringJet> r =
-      SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
-                !burn_to_depletion, options, kDerivativeIterations);
-  const SolveOutcome<double> d =
-      SolveCore(AimOf<double>{aim.radius.a, aim.radius_rate.a, aim.speed.a, aim.orbit_normal_I},
-                Values(p_I), Values(v_I), performance.ExhaustVelocity(), tau.a,
-                burnout_time.a - t.a, mu, !burn_to_depletion, options);
-  if (r.status != d.status) {
-    // The extra iterations met a stop of their own: the derivatives of the iteration as
-    // executed instead.
-    r = SolveCore(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
-                  !burn_to_depletion, options);
+  const SolveInputs<SteeringJet> in = MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(),
+                                                 tau, burnout_time - t, mu, !burn_to_depletion);
+  IterationState<double> fixed_point;
+  const SolveOutcome<double> d = SolveCore(
+      MakeInputs(AimOf<double>{aim.radius.a, aim.radius_rate.a, aim.speed.a, aim.orbit_normal_I},
+                 Values(p_I), Values(v_I), performance.ExhaustVelocity(), tau.a,
+                 burnout_time.a - t.a, mu, !burn_to_depletion),
+      options, &fixed_point);
+  // A converged solve: the implicit-function derivative at its fixed point (what the flight's
+  // partials see: the iteration count itself is a step function of the state). Otherwise the
+  // derivatives of the iteration as executed.
+  SolveOutcome<SteeringJet> r;
+  if (d.status != SolveStatus::kConverged || !FixedPointDerivative(in, fixed_point, options, &r)) {
+    r = SolveCore(in, options);
   }
-  if (d.status == SolveStatus::kConverged) {
+  if (d.status == SolveStatus::kConverged && r.status == SolveStatus::kConverged) {
+    r.iterations = d.iterations;
+    // The values are the double solve's, which the flight flies.
     for (int i = 0; i < 3; ++i) {
       r.lambda[i].a = d.lambda[i];
       r.lambda_dot[i].a = d.lambda_dot[i];
