@@ -197,10 +197,16 @@ int RunDossier(int argc, const char* const* argv) {
                                       "6-DOF TOP, finite differencing partials (calm)", &summary);
   const std::string fd_csv = (figures / "convergence-finite-differences.csv").string();
   WriteIterationCsv(fd, fd_csv);
-  draw(ConvergenceFigure({fd}), kConvergenceFigure,
-       "Convergence of the calm 6-DOF optimisation with central finite differences: margin and "
-       "largest constraint violation per iteration (NAVE partials: not yet available)",
-       "titan-top plot convergence figures/convergence-finite-differences.csv");
+  targeting::SolverSummary nave_summary;
+  const RunTable nave = OptimiseHistory(mission, &calm, options, "6-DOF TOP, NAVE partials (calm)",
+                                        &nave_summary, true);
+  const std::string nave_csv = (figures / "convergence-nave.csv").string();
+  WriteIterationCsv(nave, nave_csv);
+  draw(ConvergenceFigure({fd, nave}), kConvergenceFigure,
+       "Convergence of the calm 6-DOF optimisation with central finite differences and with NAVE "
+       "partials: margin and largest constraint violation per iteration",
+       "titan-top plot convergence figures/convergence-finite-differences.csv "
+       "figures/convergence-nave.csv");
   const double figures_s = Seconds(figures_start);
 
   // The Figures section.
@@ -212,15 +218,17 @@ int RunDossier(int argc, const char* const* argv) {
     md << "- **" << f.stem << "**: " << f.caption << ". `" << f.command << "`\n\n"
        << "  ![" << f.stem << "](figures/" << f.stem << (formats.svg ? ".svg" : ".png") << ")\n\n";
   }
-  char line[256];
+  char line[512];
   std::snprintf(line, sizeof line,
-                "The convergence run: %s after %d iterations, %d trajectories, %.1f lb "
-                "(history in `figures/convergence-finite-differences.csv`).\n\n",
+                "The convergence runs: with central differences %s after %d iterations, %d "
+                "trajectories, %.1f lb in %.1f s (history in "
+                "`figures/convergence-finite-differences.csv`); with NAVE partials %s after %d "
+                "iterations, %d evaluations, %.1f lb in %.1f s (`figures/convergence-nave.csv`).\n",
                 targeting::TerminationName(summary.termination), summary.iterations,
-                summary.evaluations, summary.at_x.objective / kLb);
-  md << line
-     << "Six-DOF TOP with NAVE partials (Table 6's last row and its convergence history): not "
-        "yet available.\n";
+                summary.evaluations, summary.at_x.objective / kLb, summary.wall_s,
+                targeting::TerminationName(nave_summary.termination), nave_summary.iterations,
+                nave_summary.evaluations, nave_summary.at_x.objective / kLb, nave_summary.wall_s);
+  md << line;
   md.close();
   if (!md) throw std::runtime_error("cannot append the figures to '" + report.string() + "'");
 

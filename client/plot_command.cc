@@ -53,9 +53,9 @@ constexpr const char* kEngineDefaults =
     "pitch-rate from the 6-DOF flight at --step (RKL3, 0.5 s) and at --reference (default:\n"
     "CVODES) with --wind (default: calm), loads from the 6-DOF flight with --wind (default:\n"
     "severe) and the mission's q-alpha and q-beta limits over load relief, convergence from\n"
-    "a 6-DOF optimisation with central finite differences (--max-iterations, default 20;\n"
-    "--wind, default calm; --history-out writes its CSV). NAVE partials are not yet\n"
-    "available: add their history CSV as an input when they are.\n";
+    "the same 6-DOF optimisation with central finite differences and with NAVE partials\n"
+    "(--max-iterations, default 20; --wind, default calm; --history-out writes the\n"
+    "finite-difference run's CSV).\n";
 
 bool Known(const std::string& kind) {
   for (const char* k : {"thrust-fit", "wind", "alpha", "pitch-rate", "loads", "convergence"}) {
@@ -234,6 +234,8 @@ int RunPlot(int argc, const char* const* argv, bool engine) {
       runs.push_back(OptimiseHistory(in.mission, &in.wind, options,
                                      "6-DOF TOP, finite differencing partials"));
       if (cl.Has("history-out")) WriteIterationCsv(runs.back(), cl.GetString("history-out", ""));
+      runs.push_back(OptimiseHistory(in.mission, &in.wind, options, "6-DOF TOP, NAVE partials",
+                                     nullptr, true));
     }
     spec = ConvergenceFigure(runs);
   }

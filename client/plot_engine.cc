@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "client/report_units.h"
 #include "common/sim/flight6dof.h"
+#include "common/targeting/nave_problem.h"
 #include "common/targeting/targeting_spec.h"
 #include "common/targeting/trajectory_problem.h"
 
@@ -83,14 +85,25 @@ LoadLimits MissionLoadLimits(const mission::Mission& mission) {
 
 RunTable OptimiseHistory(const mission::Mission& mission, const environment::WindProfile* wind,
                          targeting::SolverOptions options, const std::string& label,
-                         targeting::SolverSummary* summary) {
+                         targeting::SolverSummary* summary, bool nave) {
   const auto spec = targeting::LoadTargetingSpec(mission, targeting::TargetingForm::kLoads);
   const targeting::TrajectoryProblem problem(mission, spec, wind, targeting::FlightModel::k6Dof);
+  std::optional<targeting::NaveProblem> with_nave;
+  if (nave) {
+    targeting::NaveProblem::Options o;
+    o.fallback = options.gradients;
+    if (options.gradients.threads > 1) o.parallel_for = targeting::ThreadPerTaskExecutor();
+    with_nave.emplace(problem, o);
+    options.use_problem_gradients = true;
+    options.problem_gradients_on_request = true;
+  }
+  const targeting::Problem& solved =
+      with_nave ? static_cast<const targeting::Problem&>(*with_nave) : problem;
   const auto start = std::chrono::steady_clock::now();
   options.clock_s = [start] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const targeting::SolverSummary s = targeting::Solve(problem, problem.Seed(), options);
+  const targeting::SolverSummary s = targeting::Solve(solved, problem.Seed(), options);
   if (summary != nullptr) *summary = s;
   return IterationTable(s.history, label);
 }

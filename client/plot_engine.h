@@ -39,10 +39,11 @@ RunTable Fly6DofReferenceHistory(const mission::Mission& mission,
 LoadLimits MissionLoadLimits(const mission::Mission& mission);
 
 //! A 6-DOF optimisation of the mission (loads form, SQP, the options' finite differences and
-//! limits) from the mission's controls, its iteration history labelled `label`; progress (if
+//! limits, or with `nave` the NAVE partials with those differences where they do not cover a
+//! point) from the mission's controls, its iteration history labelled `label`; progress (if
 //! set) is called after every iteration. *summary (if not null) receives the solver summary.
 RunTable OptimiseHistory(const mission::Mission& mission, const environment::WindProfile* wind,
                          targeting::SolverOptions options, const std::string& label,
-                         targeting::SolverSummary* summary = nullptr);
+                         targeting::SolverSummary* summary = nullptr, bool nave = false);
 
 }  // namespace titan::client

@@ -55,7 +55,7 @@ try:
     for row in nave:
         if int(row[2]) == 0 or row[5] != "0":
             problems.append("report: NAVE partials, %s %s: %s entries, %s disagree" % (row[0], row[1], row[2], row[5]))
-    if not re.search(r"^\| Six-DOF TOP, NAVE partials \| [0-9]+\.[0-9] \| 2145\.2 \| [0-9]+\.[0-9] \|", text, re.M):
+    if not re.search(r"^\| Six-DOF TOP, NAVE partials \| -?[0-9]+\.[0-9] \| 2145\.2 \| -?[0-9]+\.[0-9] \|", text, re.M):
         problems.append("report: Table 6 has no NAVE row with margins")
     if "## Figures" not in text:
         problems.append("report: no Figures section")
@@ -63,9 +63,12 @@ try:
         if "figures/%s.svg" % stem not in text:
             problems.append("report: does not show %s" % stem)
         problems += check_figure(os.path.join(out, "figures", stem))
-    csv_path = os.path.join(out, "figures", "convergence-finite-differences.csv")
-    if not os.path.isfile(csv_path) or "iteration,margin_lb,max_violation" not in open(csv_path).read():
-        problems.append("%s: missing or without its header" % csv_path)
+    for name in ("convergence-finite-differences.csv", "convergence-nave.csv"):
+        csv_path = os.path.join(out, "figures", name)
+        if not os.path.isfile(csv_path) or "iteration,margin_lb,max_violation" not in open(csv_path).read():
+            problems.append("%s: missing or without its header" % csv_path)
+        elif len(open(csv_path).read().splitlines()) < 3:
+            problems.append("%s: fewer than two iterations" % csv_path)
     for p in problems:
         print("FAIL: " + p)
     sys.exit(1 if problems else 0)
