@@ -2,12 +2,14 @@
 // and gradient (15 controls, 9 constraints: 30 trajectories), and the whole 6-DOF optimisation
 // in the severe wind from the classical 3-DOF seed (the classical 3-DOF optimum in that wind,
 // its attitude turned into open-loop rates, computed outside the timing), each with 1 and 2
-// threads.
+// threads; and the stage 0 block of the Jacobian (the stage 0 rows against the stage 0 rate
+// controls) by the variational pass and by central differences.
 #include <benchmark/benchmark.h>
 
 #include <functional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "common/mission/mission.h"
@@ -91,6 +93,114 @@ void BM_Nave6Dof(benchmark::State& state) {
   state.counters["passes"] = passes;
 }
 BENCHMARK(BM_Nave6Dof)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The stage 0 rows (max q, the q-alpha and q-beta aggregates, alpha at SRM separation) against
+// the stage 0 rate controls, the other controls held: the problem a stage 0 Jacobian by
+// differences sees.
+class Stage0Problem final : public tg::Problem {
+ public:
+  Stage0Problem(const tg::TrajectoryProblem& full, const Eigen::VectorXd& x,
+                const tg::NavePartials& covered)
+      : full_(full), x_(x) {
+    for (std::size_t j = 0; j < covered.control_covered.size(); ++j) {
+      if (!covered.control_covered[j]) continue;
+      columns_.push_back(static_cast<Eigen::Index>(j));
+      controls_.push_back(full.controls()[j]);
+    }
+    for (std::size_t i = 0; i < covered.constraint_covered.size(); ++i) {
+      if (!covered.constraint_covered[i]) continue;
+      rows_.push_back(static_cast<Eigen::Index>(i));
+      constraints_.push_back(full.constraints()[i]);
+    }
+  }
+  const std::vector<tg::ControlInfo>& controls() const override { return controls_; }
+  const std::vector<tg::ConstraintInfo>& constraints() const override { return constraints_; }
+  tg::Evaluation Evaluate(const Eigen::VectorXd& y) const override {
+    Eigen::VectorXd x = x_;
+    for (std::size_t k = 0; k < columns_.size(); ++k) {
+      x[columns_[k]] = y[static_cast<Eigen::Index>(k)];
+    }
+    tg::Evaluation e = full_.Evaluate(x);
+    if (!e.ok) return e;
+    Eigen::VectorXd c(static_cast<Eigen::Index>(rows_.size()));
+    for (std::size_t k = 0; k < rows_.size(); ++k) {
+      c[static_cast<Eigen::Index>(k)] = e.constraints[rows_[k]];
+    }
+    e.constraints = std::move(c);
+    return e;
+  }
+  Eigen::VectorXd Restrict(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd y(static_cast<Eigen::Index>(columns_.size()));
+    for (std::size_t k = 0; k < columns_.size(); ++k)
+      y[static_cast<Eigen::Index>(k)] = x[columns_[k]];
+    return y;
+  }
+
+ private:
+  const tg::TrajectoryProblem& full_;
+  Eigen::VectorXd x_;
+  std::vector<Eigen::Index> columns_, rows_;
+  std::vector<tg::ControlInfo> controls_;
+  std::vector<tg::ConstraintInfo> constraints_;
+};
+
+tg::FiniteDifferenceOptions::ParallelFor Threads(long threads) {
+  if (threads <= 1) return {};
+  return [](int count, const std::function<void(int)>& task) {
+    std::vector<std::thread> pool;
+    for (int k = 1; k < count; ++k) pool.emplace_back(task, k);
+    task(0);
+    for (auto& t : pool) t.join();
+  };
+}
+
+// The stage 0 block by the variational pass (NavePartialsOptions::stage0_only: the 12 stage 0
+// rate controls in two passes of at most 8 directions, the jets stopping after SRM separation;
+// the flight itself goes on to its end without them), one pass after the other (1) or on two
+// threads (2), 6-DOF calm at the mission's controls.
+void BM_JacobianNaveStage0(benchmark::State& state) {
+  const Setup& s = Shared();
+  const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
+                                      &s.autopilot);
+  const Eigen::VectorXd x = problem.Seed();
+  const auto parallel = Threads(state.range(0));
+  tg::NavePartialsOptions options;
+  options.stage0_only = true;
+  int passes = 0;
+  for (auto _ : state) {
+    const auto p = tg::ComputeNavePartials(problem, x, parallel, options);
+    passes = p.passes;
+    benchmark::DoNotOptimize(p.jacobian.data());
+  }
+  state.counters["passes"] = passes;
+}
+BENCHMARK(BM_JacobianNaveStage0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same rows and columns by central differences (2 trajectories per column, each a whole
+// flight, at the solver's default step), 1 or 2 threads.
+void BM_JacobianCentralStage0(benchmark::State& state) {
+  const Setup& s = Shared();
+  const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
+                                      &s.autopilot);
+  const Eigen::VectorXd x = problem.Seed();
+  tg::NavePartialsOptions stage0;
+  stage0.stage0_only = true;
+  const Stage0Problem block(problem, x, tg::ComputeNavePartials(problem, x, {}, stage0));
+  const Eigen::VectorXd y = block.Restrict(x);
+  const tg::Evaluation at_y = block.Evaluate(y);
+  const auto options = CentralOptions(static_cast<int>(state.range(0))).gradients;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const auto j = tg::FiniteDifferenceJacobian(block, y, at_y, options);
+    if (!j.ok) state.SkipWithError(j.message.c_str());
+    evaluations = j.evaluations;
+    benchmark::DoNotOptimize(j.d_constraints.data());
+  }
+  state.counters["trajectories"] = evaluations;
+  state.counters["rows"] = static_cast<double>(block.constraints().size());
+  state.counters["columns"] = static_cast<double>(block.controls().size());
+}
+BENCHMARK(BM_JacobianCentralStage0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Optimize6DofSevereCentral(benchmark::State& state) {
   const Setup& s = Shared();

@@ -8,7 +8,8 @@ target_compile_definitions(titan_client_plot PRIVATE TITAN_DATA_DIR="${TITAN_DAT
 # titan-top: the engine command line, titan::core directly (no DDS).
 add_executable(titan-top titan_top_main.cc fit_report_command.cc atmosphere_command.cc
                          simulate_command.cc autopilot_command.cc optimize_command.cc
-                         table6_command.cc dossier_command.cc partials_command.cc)
+                         table6_command.cc dossier_command.cc partials_command.cc
+                         jacobian_command.cc)
 target_include_directories(titan-top PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(titan-top PRIVATE titan_client_plot titan::core titan_warnings)
 target_compile_definitions(titan-top PRIVATE TITAN_DATA_DIR="${TITAN_DATA_DIR}"

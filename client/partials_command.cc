@@ -11,11 +11,13 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "client/flight_report.h"
 #include "client/top_commands.h"
 #include "common/targeting/nave_partials.h"
+#include "common/targeting/solution_table.h"
 #include "common/targeting/trajectory_problem.h"
 #include "common/util/command_line.h"
 #include "common/util/json.h"
@@ -61,6 +63,10 @@ int RunPartials(int argc, const char* const* argv) {
   std::vector<util::OptionSpec> specs = FlightInputOptions();
   const std::vector<util::OptionSpec> own = {
       {"model", true, "6dof or 3dof (default: 6dof)", "MODEL"},
+      {"controls", true,
+       "JSON file {\"controls\": {name: value}} in the controls' own units, as optimize's "
+       "--seeds (default: the mission's controls)",
+       "FILE"},
       {"steps", true,
        "relative steps of the central differences, comma separated (default: 0.1,0.01,0.001)",
        "LIST"},
@@ -74,7 +80,8 @@ int RunPartials(int argc, const char* const* argv) {
                  "NAVE partials of the constraints and the margin with respect to the controls\n"
                  "(the stage 0 rates and the stage I aim; the stage II cutoff control is not\n"
                  "covered yet), from the variational pass of the whole flight at the mission's\n"
-                 "controls, beside central differences. Exit 1 if an entry disagrees.\n\n"
+                 "controls (or those of --controls), beside central differences. Partials in SI\n"
+                 "units. Exit 1 if an entry disagrees.\n\n"
               << cl.OptionsHelp();
     return 0;
   }
@@ -95,7 +102,12 @@ int RunPartials(int argc, const char* const* argv) {
   const targeting::TrajectoryProblem problem(
       inputs.mission, spec, &inputs.wind,
       model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof);
-  const Eigen::VectorXd x = problem.Seed();
+  Eigen::VectorXd x = problem.Seed();
+  if (cl.Has("controls")) {
+    const std::string path = cl.GetString("controls", "");
+    x = targeting::ApplyNamedControls(spec, targeting::ReadNamedControlsFile(path), std::move(x),
+                                      path + ": controls");
+  }
 
   targeting::FiniteDifferenceOptions base;
   base.threads = threads;

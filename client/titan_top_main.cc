@@ -39,6 +39,9 @@ constexpr const char* kUsage =
     "               paper's, and its figures, into --out DIR (--quick: short optimisations).\n"
     "  partials     NAVE partials of the constraints and the margin (the variational pass\n"
     "               of the flight) beside central differences, with their agreement and cost.\n"
+    "  jacobian     The constraint Jacobian and the margin's gradient at one point (the\n"
+    "               mission's controls or --controls FILE) by NAVE, central or forward\n"
+    "               differences (--json for JSON).\n"
     "\n"
     "Run 'titan-top COMMAND --help' for a command's options.\n"
     "Exit codes: 0 success, 1 the job failed (a flight that did not reach orbit, an\n"
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
     if (command == "optimize") return titan::client::RunOptimize(argc, argv);
     if (command == "table6") return titan::client::RunTable6(argc, argv);
     if (command == "partials") return titan::client::RunPartials(argc, argv);
+    if (command == "jacobian") return titan::client::RunJacobian(argc, argv);
     if (command == "plot") return titan::client::RunPlot(argc, argv, true);
     if (command == "dossier") return titan::client::RunDossier(argc, argv);
     std::cerr << "titan-top: unknown command '" << command << "'\n\n" << kUsage;

@@ -16,5 +16,7 @@ int RunTable6(int argc, const char* const* argv);
 int RunDossier(int argc, const char* const* argv);
 //! partials: the stage 0 NAVE partials against central differences.
 int RunPartials(int argc, const char* const* argv);
+//! jacobian: the constraint Jacobian and margin gradient at one point, NAVE or differences.
+int RunJacobian(int argc, const char* const* argv);
 
 }  // namespace titan::client

@@ -123,6 +123,28 @@ add_test(NAME titan_top_plot_thrust_fit_without_gnuplot
          COMMAND ${CMAKE_COMMAND} -E env TITAN_GNUPLOT=/nonexistent/gnuplot
                  ${TITAN_EXPECT_EXIT} 1 "cannot run gnuplot \\('/nonexistent/gnuplot'\\)"
                  $<TARGET_FILE:titan-top> plot thrust-fit --out ${CMAKE_CURRENT_BINARY_DIR}/no-gnuplot)
+# titan-top jacobian: the 3-DOF NAVE Jacobian as JSON (the keys, a numeric entry, the stage II
+# cutoff column not covered and so listed), and its usage errors (exit 2, naming the thing).
+add_test(NAME titan_top_jacobian_nave_3dof_json
+         COMMAND titan-top jacobian --method nave --model 3dof --json)
+set_tests_properties(titan_top_jacobian_nave_3dof_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"method\": \"nave\".*\"controls\": {.*\"constraints\": {.*\"objective\": [0-9].*\"jacobian\": {[^}]*\"max_q\": {[^}]*\"pitch_rate_2\": -?[0-9][0-9.e+-]*,.*\"gradient\": {.*\"not_covered\": {.*\"columns\": \\[[^{}]*\"stage2_cutoff_true_anomaly\".*\"trajectories\": [1-9].*\"wall_s\": [0-9]")
+add_test(NAME titan_top_jacobian_rejects_bad_method
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "option --method: 'newton' is not nave, central or forward"
+                 $<TARGET_FILE:titan-top> jacobian --method newton --model 3dof)
+add_test(NAME titan_top_jacobian_rejects_unknown_control
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "unknown_seed.json: controls\\[0\\] \\(pitch\\): unknown control 'pitch'"
+                 $<TARGET_FILE:titan-top> jacobian --method nave --model 3dof
+                 --controls ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_seed.json)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/roll_rate_out_of_bounds.json "{\"controls\": {\"roll_rate\": 7.5}}\n")
+add_test(NAME titan_top_jacobian_rejects_out_of_bounds_control
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "\\(roll_rate\\): 7.5 deg/s is outside the bounds \\[3, 6\\] deg/s"
+                 $<TARGET_FILE:titan-top> jacobian --method central --model 3dof
+                 --controls ${CMAKE_CURRENT_BINARY_DIR}/roll_rate_out_of_bounds.json)
+add_test(NAME titan_top_jacobian_rejects_missing_controls_file
+         COMMAND ${TITAN_EXPECT_EXIT} 2 "cannot open JSON file '/nonexistent/controls.json'"
+                 $<TARGET_FILE:titan-top> jacobian --method nave --model 3dof
+                 --controls /nonexistent/controls.json)
 add_test(NAME dossier_quick
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/dossier_test.py $<TARGET_FILE:titan-top>)
 set_tests_properties(dossier_quick PROPERTIES LABELS validation TIMEOUT 600)

@@ -148,7 +148,8 @@ std::vector<TangentScalar> ConstraintJets(const TargetingSpec& spec,
 }  // namespace
 
 NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
-                                 const FiniteDifferenceOptions::ParallelFor& parallel_for) {
+                                 const FiniteDifferenceOptions::ParallelFor& parallel_for,
+                                 const NavePartialsOptions& nave_options) {
   const TargetingSpec& spec = problem.spec();
   const auto n = static_cast<Eigen::Index>(spec.controls.size());
   const auto m = static_cast<Eigen::Index>(spec.constraints.size());
@@ -167,7 +168,7 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   for (Eigen::Index j = 0; j < n; ++j) {
     const ControlDefinition& c = spec.controls[static_cast<std::size_t>(j)];
     sim::OpenLoopSeed seed;
-    const int aim = AimControl(c);
+    const int aim = nave_options.stage0_only ? 0 : AimControl(c);
     if (aim != 0 || ScheduleParameter(c, &seed)) {
       seeds.push_back(seed);
       aims.push_back(aim);
@@ -185,7 +186,7 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   const auto pass = [&](int p) {
     try {
       sim::TangentSeeds s;
-      s.stop_after = "upper_stage_separation";
+      if (!nave_options.stage0_only) s.stop_after = "upper_stage_separation";
       for (std::size_t i = static_cast<std::size_t>(p) * kTangentWidth;
            i < std::min(seeds.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
         const int direction = static_cast<int>(i % kTangentWidth);
@@ -222,7 +223,7 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   // A flight that missed its cutoff (starved, no guidance solution) has a margin with the
   // shortfall term and an end state that is not the POI: its POI rows and objective are left
   // out.
-  const bool complete = flight.completed && flight.cutoff_mass > 0.0;
+  const bool complete = !nave_options.stage0_only && flight.completed && flight.cutoff_mass > 0.0;
   for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
     out.constraint_covered[k] = StageZeroConstraint(spec.constraints[k].quantity) || complete;
   }

@@ -30,13 +30,23 @@ struct NavePartials {
   int passes = 0;                        //!< flights with a variational pass
 };
 
+//! Options of ComputeNavePartials.
+struct NavePartialsOptions {
+  //! true: only the stage 0 rows (max q, q-alpha, q-beta, alpha at SRM separation) against the
+  //! stage 0 rate controls, the variational pass stopping after SRM separation (the flight
+  //! itself continues without jets); the other rows, the stage I aim columns and the objective
+  //! are then not covered. false: the whole flight (every covered row and column).
+  bool stage0_only = false;
+};
+
 //! The NAVE partials of the problem at controls x (SI, spec order), one variational pass of the
-//! whole flight per sim::kTangentWidth covered controls, the passes run through parallel_for if
-//! given (FiniteDifferenceOptions::ParallelFor; else one after another). Throws
-//! std::invalid_argument for an x of the wrong size, std::runtime_error if a flight does not
-//! complete stage 0.
+//! whole flight (of stage 0 with options.stage0_only) per sim::kTangentWidth covered controls,
+//! the passes run through parallel_for if given (FiniteDifferenceOptions::ParallelFor; else one
+//! after another). Throws std::invalid_argument for an x of the wrong size, std::runtime_error
+//! if a flight does not complete stage 0.
 NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
-                                 const FiniteDifferenceOptions::ParallelFor& parallel_for = {});
+                                 const FiniteDifferenceOptions::ParallelFor& parallel_for = {},
+                                 const NavePartialsOptions& options = {});
 
 //! One covered entry of a NAVE-against-central-differences check.
 struct PartialCheckEntry {

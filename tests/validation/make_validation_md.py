@@ -368,50 +368,133 @@ table6_lines, table6_rows = table6_section(table6, c6["margin_lb"] - c["margin_l
 L += table6_lines
 
 
-def partials(model, wind):
-    run = subprocess.run([top, "partials", "--json", "--model", model, "--wind", wind],
-                         capture_output=True, text=True)
+def partials(model, wind, controls=None, steps=None):
+    cmd = [top, "partials", "--json", "--model", model, "--wind", wind]
+    if controls:
+        cmd += ["--controls", controls]
+    if steps:
+        cmd += ["--steps", steps]
+    run = subprocess.run(cmd, capture_output=True, text=True)
     if run.returncode not in (0, 1):
         sys.exit("titan-top partials failed: " + run.stderr)
     return json.loads(run.stdout)
 
 
-nave_runs = [("6-DOF", "calm", partials("6dof", "data/winds/calm.csv")),
-             ("6-DOF", "severe", partials("6dof", "data/winds/severe.csv")),
-             ("3-DOF", "calm", partials("3dof", "data/winds/calm.csv"))]
+# The points of the check (6-DOF): the nominal (the mission's controls, calm), the same controls
+# in the severe wind, and the 6-DOF optima in calm and severe wind (data/controls/README.md says
+# how those were made). --quick: the two points at the mission's controls and the 3-DOF nominal
+# (the three rows tests/validation/dossier_test.py reads), not the optima.
+nave_points = [("nominal", "mission's", "calm", "data/winds/calm.csv", None),
+               ("severe wind", "mission's", "severe", "data/winds/severe.csv", None),
+               ("calm optimum", "6-DOF calm optimum", "calm", "data/winds/calm.csv",
+                "data/controls/optimum_6dof_calm.json"),
+               ("severe optimum", "6-DOF severe optimum", "severe", "data/winds/severe.csv",
+                "data/controls/optimum_6dof_severe.json")]
+if args.quick:
+    nave_points = nave_points[:2]
+nave_runs = [(name, "6-DOF", controls, wind, partials("6dof", wind_file, file))
+             for name, controls, wind, wind_file, file in nave_points]
+if args.quick:
+    nave_runs.append(("3-DOF nominal", "3-DOF", "mission's", "calm",
+                      partials("3dof", "data/winds/calm.csv")))
+else:
+    # The severe optimum lies next to a jump of the flight (see below): the same point with
+    # steps below it.
+    nave_runs.append(("severe optimum, small steps", "6-DOF", "6-DOF severe optimum", "severe",
+                      partials("6dof", "data/winds/severe.csv",
+                               "data/controls/optimum_6dof_severe.json", "1e-4,1e-5,1e-6,1e-7")))
+    nave_runs.append(("3-DOF nominal", "3-DOF", "mission's", "calm",
+                      partials("3dof", "data/winds/calm.csv")))
 L += ["", "## NAVE partials against central differences (check)", "",
       "`titan-top partials`: the variational pass (forward-mode jets through the same RKL3 stages,",
       "the exact derivative of the discrete map; event times through their implicit derivative;",
       "each guidance cycle's solve through the implicit derivative of its fixed point) follows the",
-      "whole flight. At the mission's controls it gives the partials of every constraint and of the",
-      "margin with respect to the 12 stage 0 rate controls and the stage I aim (radius, radius",
-      "rate); the stage II cutoff-true-anomaly column is not covered yet. Each entry is compared",
+      "whole flight. At a point (its controls, `--controls FILE`) it gives the partials of every",
+      "constraint and of the margin with respect to the 12 stage 0 rate controls and the stage I",
+      "aim (radius, radius rate); the stage II cutoff-true-anomaly column is not covered yet",
+      "(`titan-top jacobian --method nave` leaves it null and lists it). Each entry is compared",
       "with central differences of the same problem at relative steps 0.1, 0.01 and 0.001 of the",
       "control's scale: it agrees when its best relative difference is below 1e-5, or, where the",
       "differences are noise-limited (tiny cross partials, the guidance's own convergence",
       "tolerance), when it lies within their spread over the steps. The park-orbit rows are",
       "near-cancellations (the guidance steers the orbit onto its target, so the semi-major axis's",
       "partials are about 1e-5 of the position and velocity terms they are made of); the entries",
-      "of those rows that meet neither test but agree to 5e-3 are counted apart in the last column,",
+      "of those rows that meet neither test but agree to 5e-3 are counted apart,",
       "never in the headline figures.", "",
-      "| flight | wind | entries | within 1e-5 relative | worst relative | within the spread | disagree | NAVE (2 passes), s | central differences (trajectories), s | park-orbit rows within 5e-3 only (worst) |",
-      "|---|---|---|---|---|---|---|---|---|---|"]
-for label, wind, p in nave_runs:
-    L.append("| %s | %s | %d | %d | %.1e | %d | %d | %.3f | %.3f (%d) | %d (%.1e) |" % (
+      "Four 6-DOF points: the nominal (the mission's controls, calm), the same controls in the",
+      "severe wind, and the 6-DOF optima in calm and in severe wind (`data/controls/`, made by",
+      "`titan-top optimize --json`, see its README), all at the steps 0.1, 0.01 and 0.001; the",
+      "severe optimum once more at the steps 1e-4 to 1e-7, and the 3-DOF nominal.%s" % (
+          " **Quick run**: the points at the mission's controls only." if args.quick else ""), "",
+      "An entry whose central differences grow tenfold with every tenfold smaller step (as 1/h)",
+      "is a difference across a jump of the flight within the step of the point, not a slope:",
+      "the guidance's discrete cycles and cutoff step move the margin and the orbit in small",
+      "jumps (the comment of `common/targeting/targeting_spec.h`), and an optimum may lie next to",
+      "one. At the severe optimum the park-orbit rows and the margin do: at the steps 0.1 to",
+      "0.001 their central differences grow as 1/h, and at 1e-4 to 1e-7 they still cross jumps",
+      "at the larger steps and are noise-limited at the smaller (the park-orbit partials there",
+      "are tiny). Their spread over the steps is then that of the jumps, so \"within the spread\"",
+      "says nothing for them, and central differences neither confirm nor refute NAVE on those",
+      "rows at that point; the margin agrees to 5e-3 at the small steps. The stage 0 rows, flown",
+      "before the guidance starts, agree there as at the other points (all 56 within 1e-5 at the",
+      "steps 0.1 to 0.001): the counts by row under each point.", "",
+      "| flight | wind | entries | within 1e-5 relative | worst relative | within the spread | disagree | within 5e-3 only (worst) | controls | steps | NAVE (2 passes), s | central differences (trajectories), s |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+for name, label, controls, wind, p in nave_runs:
+    L.append("| %s | %s | %d | %d | %.1e | %d | %d | %d (%.1e) | %s | %s | %.3f | %.3f (%d) |" % (
         label, wind, p["entries"], p["within_relative"], p["worst_relative"], p["within_spread"],
-        p["disagree"], p["nave_s"], p["central_s"], p["central_trajectories"],
-        p["within_loose"], p["worst_loose"]))
-spread_rows = [(label, wind, r) for label, wind, p in nave_runs for r in p["rows"]
-               if r["best_relative"] is None or r["best_relative"] >= 1e-5]
-if spread_rows:
-    L += ["", "The entries that agree only within the spread of the central differences, or to 5e-3:", "",
-          "| flight | wind | row | control | NAVE | central (0.1, 0.01, 0.001) | agrees |",
+        p["disagree"], p["within_loose"], p["worst_loose"], controls,
+        ", ".join("%g" % v for v in p["relative_steps"]), p["nave_s"], p["central_s"],
+        p["central_trajectories"]))
+
+
+def agreement(r):
+    if r["best_relative"] is not None and r["best_relative"] < 1e-5:
+        return "within 1e-5"
+    if r["agrees"]:
+        return "within the spread"
+    return "to 5e-3 only" if r["agrees_loosely"] else "**no**"
+
+
+def relative(r):
+    return math.inf if r["best_relative"] is None else r["best_relative"]
+
+
+def group_counts(rows):
+    groups = [("stage 0 rows", lambda r: not r["constraint"].startswith("poi_") and r["constraint"] != "margin"),
+              ("park-orbit rows", lambda r: r["constraint"].startswith("poi_")),
+              ("margin", lambda r: r["constraint"] == "margin")]
+    out = []
+    for label, member in groups:
+        g = [r for r in rows if member(r)]
+        if not g:
+            continue
+        out.append("%s %d of %d within 1e-5, %d within 5e-3 (worst %.1e)" % (
+            label, sum(relative(r) < 1e-5 for r in g), len(g), sum(relative(r) < 5e-3 for r in g),
+            max(relative(r) for r in g)))
+    return out
+
+
+for name, label, controls, wind, p in nave_runs:
+    rows = p["rows"]
+    apart = [r for r in rows if agreement(r) != "within 1e-5"]
+    close = sorted((r for r in rows if agreement(r) == "within 1e-5"), key=relative,
+                   reverse=True)[:3]
+    L += ["", "### %s: %s, %s controls, %s wind" % (name.capitalize(), label, controls, wind), "",
+          "%d of %d entries within 1e-5 relative (worst %.1e), %d within the spread of the central"
+          % (p["within_relative"], p["entries"], p["worst_relative"], p["within_spread"]),
+          "differences, %d within 5e-3 only (reported apart, worst %.1e), %d disagree. The entries"
+          % (p["within_loose"], p["worst_loose"], p["disagree"]),
+          "not within 1e-5, then the three worst of those within 1e-5.", "",
+          "By row: " + "; ".join(group_counts(rows)) + ".", "",
+          "| row | control | NAVE | central (%s) | best relative | spread | agreement |"
+          % ", ".join("%g" % v for v in p["relative_steps"]),
           "|---|---|---|---|---|---|---|"]
-    for label, wind, r in spread_rows:
-        L.append("| %s | %s | %s | %s | %.6g | %s | %s |" % (
-            label, wind, r["constraint"], r["control"], r["nave"],
-            ", ".join("%.6g" % v for v in r["central"]),
-            "yes" if r["agrees"] else ("to 5e-3" if r["agrees_loosely"] else "**no**")))
+    for r in sorted(apart, key=relative, reverse=True) + close:
+        L.append("| %s | %s | %.6g | %s | %s | %.2g | %s |" % (
+            r["constraint"], r["control"], r["nave"], ", ".join("%.6g" % v for v in r["central"]),
+            "-" if r["best_relative"] is None else "%.1e" % r["best_relative"], r["spread"],
+            agreement(r)))
 L += ["", "Timings are wall-clock on the machine that wrote this file (2 threads); the benchmark",
       "figures are in docs/benchmarks.md."]
 L += [
