@@ -78,15 +78,10 @@ int RunPartials(int argc, const char* const* argv) {
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top partials [OPTIONS]\n\n"
                  "NAVE partials of the constraints and the margin with respect to the controls\n"
-                 "(the stage 0 rates, the stage I aim and the stage II cutoff), from the
-"
-                 "variational pass of the whole flight at the mission's controls (or those of
-"
-                 "--controls), beside central differences. Partials in SI units. Exit 1 if an
-"
-                 "entry disagrees.
-
-"
+                 "(the stage 0 rates, the stage I aim and the stage II cutoff), from the\n"
+                 "variational pass of the whole flight at the mission's controls (or those of\n"
+                 "--controls), beside central differences. Partials in SI units. Exit 1 if an\n"
+                 "entry disagrees.\n\n"
               << cl.OptionsHelp();
     return 0;
   }
