@@ -3,12 +3,11 @@
 // in the severe wind from the classical 3-DOF seed (the classical 3-DOF optimum in that wind,
 // its attitude turned into open-loop rates, computed outside the timing), each with 1 and 2
 // threads; and the stage 0 block of the Jacobian (the stage 0 rows against the stage 0 rate
-// controls) by the variational pass and by central differences.
+// controls) by the variational pass and by central differences; the whole Jacobian and the
+// whole optimisation with the NAVE partials.
 #include <benchmark/benchmark.h>
 
-#include <functional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include "common/targeting/classical_controls.h"
 #include "common/targeting/finite_differences.h"
 #include "common/targeting/nave_partials.h"
+#include "common/targeting/nave_problem.h"
 #include "common/targeting/solver.h"
 #include "common/targeting/trajectory_problem.h"
 
@@ -48,6 +48,12 @@ tg::SolverOptions CentralOptions(int threads) {
   return o;
 }
 
+// The variational passes' executor: one after the other (1), or on threads.
+tg::FiniteDifferenceOptions::ParallelFor Threads(long threads) {
+  if (threads <= 1) return {};
+  return tg::ThreadPerTaskExecutor();
+}
+
 void BM_JacobianCentral(benchmark::State& state) {
   const Setup& s = Shared();
   const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
@@ -67,23 +73,14 @@ void BM_JacobianCentral(benchmark::State& state) {
 BENCHMARK(BM_JacobianCentral)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The Jacobian and gradient by the variational pass (every constraint and the margin against
-// the 14 controls it covers: the stage 0 rates and the stage I aim): two passes of 8 directions
-// over the whole flight, one after the other (1) or on two threads (2). Compare with
-// BM_JacobianCentral (all 15 columns, 30 trajectories).
-void BM_Nave6Dof(benchmark::State& state) {
+// all 15 controls): two passes of 8 directions over the whole flight, one after the other (1)
+// or on two threads (2). Compare with BM_JacobianCentral (the same entries, 30 trajectories).
+void BM_JacobianNave(benchmark::State& state) {
   const Setup& s = Shared();
   const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
                                       &s.autopilot);
   const Eigen::VectorXd x = problem.Seed();
-  tg::FiniteDifferenceOptions::ParallelFor parallel;
-  if (state.range(0) > 1) {
-    parallel = [](int count, const std::function<void(int)>& task) {
-      std::vector<std::thread> threads;
-      for (int k = 1; k < count; ++k) threads.emplace_back(task, k);
-      task(0);
-      for (auto& t : threads) t.join();
-    };
-  }
+  const auto parallel = Threads(state.range(0));
   int passes = 0;
   for (auto _ : state) {
     const auto p = tg::ComputeNavePartials(problem, x, parallel);
@@ -92,7 +89,7 @@ void BM_Nave6Dof(benchmark::State& state) {
   }
   state.counters["passes"] = passes;
 }
-BENCHMARK(BM_Nave6Dof)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_JacobianNave)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The stage 0 rows (max q, the q-alpha and q-beta aggregates, alpha at SRM separation) against
 // the stage 0 rate controls, the other controls held: the problem a stage 0 Jacobian by
@@ -144,16 +141,6 @@ class Stage0Problem final : public tg::Problem {
   std::vector<tg::ConstraintInfo> constraints_;
 };
 
-tg::FiniteDifferenceOptions::ParallelFor Threads(long threads) {
-  if (threads <= 1) return {};
-  return [](int count, const std::function<void(int)>& task) {
-    std::vector<std::thread> pool;
-    for (int k = 1; k < count; ++k) pool.emplace_back(task, k);
-    task(0);
-    for (auto& t : pool) t.join();
-  };
-}
-
 // The stage 0 block by the variational pass (NavePartialsOptions::stage0_only: the 12 stage 0
 // rate controls in two passes of at most 8 directions, the jets stopping after SRM separation;
 // the flight itself goes on to its end without them), one pass after the other (1) or on two
@@ -202,15 +189,23 @@ void BM_JacobianCentralStage0(benchmark::State& state) {
 }
 BENCHMARK(BM_JacobianCentralStage0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The 3-DOF seed of the severe-wind optimisations: the classical 3-DOF optimum in the same
+// wind (from the calm one, as titan-top table6 does), turned into rates; computed once.
+const Eigen::VectorXd& SevereSeed() {
+  static const Eigen::VectorXd seed = [] {
+    const Setup& s = Shared();
+    const tg::TrajectoryProblem calm(s.mission, s.classical, nullptr, tg::FlightModel::k3Dof);
+    const tg::TrajectoryProblem three(s.mission, s.classical, &s.severe, tg::FlightModel::k3Dof);
+    const auto c0 = tg::Solve(calm, calm.Seed(), CentralOptions(2));
+    const auto c3 = tg::Solve(three, c0.x, CentralOptions(2));
+    return tg::FitOpenLoopControls(s.classical, s.mission, three.Fly(c3.x), c3.x).x;
+  }();
+  return seed;
+}
+
 void BM_Optimize6DofSevereCentral(benchmark::State& state) {
   const Setup& s = Shared();
-  // The 3-DOF seed: the classical 3-DOF optimum in the same wind (from the calm one, as
-  // titan-top table6 does), turned into rates.
-  const tg::TrajectoryProblem calm(s.mission, s.classical, nullptr, tg::FlightModel::k3Dof);
-  const tg::TrajectoryProblem three(s.mission, s.classical, &s.severe, tg::FlightModel::k3Dof);
-  const auto c0 = tg::Solve(calm, calm.Seed(), CentralOptions(2));
-  const auto c3 = tg::Solve(three, c0.x, CentralOptions(2));
-  const auto seed = tg::FitOpenLoopControls(s.classical, s.mission, three.Fly(c3.x), c3.x).x;
+  const Eigen::VectorXd& seed = SevereSeed();
   const tg::TrajectoryProblem six(s.mission, s.loads, &s.severe, tg::FlightModel::k6Dof, {},
                                   &s.autopilot);
   tg::SolverSummary summary;
@@ -226,6 +221,46 @@ void BM_Optimize6DofSevereCentral(benchmark::State& state) {
   state.counters["margin_lb"] = summary.at_x.objective / 0.45359237;
 }
 BENCHMARK(BM_Optimize6DofSevereCentral)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+// The same optimisation (seed, options, tolerances) with the NAVE partials: every point by the
+// plain flight, the Jacobian by two variational passes only where SLSQP asks for one, central
+// differences at a point the passes do not cover (counted: fallbacks).
+void BM_Optimize6DofSevereNave(benchmark::State& state) {
+  const Setup& s = Shared();
+  const Eigen::VectorXd& seed = SevereSeed();
+  const tg::TrajectoryProblem six(s.mission, s.loads, &s.severe, tg::FlightModel::k6Dof, {},
+                                  &s.autopilot);
+  const int threads = static_cast<int>(state.range(0));
+  tg::SolverOptions options = CentralOptions(threads);
+  options.use_problem_gradients = true;
+  options.problem_gradients_on_request = true;
+  tg::NaveProblem::Options nave;
+  nave.fallback = options.gradients;
+  nave.parallel_for = Threads(threads);
+  tg::SolverSummary summary;
+  tg::NaveProblem::Counters counters;
+  for (auto _ : state) {
+    const tg::NaveProblem problem(six, nave);
+    summary = tg::Solve(problem, seed, options);
+    counters = problem.counters();
+    benchmark::DoNotOptimize(summary.x.data());
+  }
+  if (summary.termination != tg::SolverSummary::kConverged) {
+    state.SkipWithError(tg::TerminationName(summary.termination));
+  }
+  state.counters["iterations"] = summary.iterations;
+  state.counters["evaluations"] = summary.evaluations;
+  state.counters["jacobians"] = counters.gradients;
+  state.counters["passes"] = counters.passes;
+  state.counters["fallbacks"] = counters.fallbacks;
+  state.counters["margin_lb"] = summary.at_x.objective / 0.45359237;
+}
+BENCHMARK(BM_Optimize6DofSevereNave)
     ->Arg(1)
     ->Arg(2)
     ->Iterations(1)
