@@ -75,6 +75,11 @@ int RunDossier(int argc, const char* const* argv) {
        "the table script (default: <source>/tests/validation/make_validation_md.py)", "FILE"},
       {"python", true, "Python 3 interpreter (default: python3)", "PROGRAM"},
       {"data", true, "data directory (default: $TITAN_DATA_DIR or the bundled data)", "DIR"},
+      {"bench", true,
+       "the titan-bench program whose flight, Jacobian and optimisation benchmarks the full "
+       "report runs (default: bench/titan-bench beside this program's directory; 'none': no "
+       "benchmarks)",
+       "FILE"},
       {"help", false, "show this help", ""}};
   const util::CommandLine cl(argc, argv, 2, specs);
   if (cl.Has("help")) {
@@ -91,10 +96,11 @@ int RunDossier(int argc, const char* const* argv) {
            "  fig6-body-pitch-rate   body pitch rate, the same flights (paper Fig. 6)\n"
            "  loads-qalpha-qbeta     q-alpha and q-beta in the severe wind, with the limits\n"
            "  convergence-history    margin and violation per iteration of the 6-DOF\n"
-           "                         optimisation with finite differences (its CSV beside);\n"
-           "                         NAVE partials: not yet available\n"
-           "each as .png and .svg. Minutes on 2 cores (Table 6 alone about two); --quick in\n"
-           "under a minute. No benchmarks are run.\n\nOptions:\n"
+           "                         optimisation with finite differences and with NAVE\n"
+           "                         partials (their CSVs beside)\n"
+           "each as .png and .svg, and (not with --quick) the benchmark figures with the\n"
+           "machine named. Minutes on 2 cores; --quick in about a minute, without\n"
+           "benchmarks.\n\nOptions:\n"
         << cl.OptionsHelp();
     return 0;
   }
@@ -133,8 +139,19 @@ int RunDossier(int argc, const char* const* argv) {
   const fs::path report = out / "validation.md";
   std::string command = ShellQuoted(python) + " " + ShellQuoted(script) + " --top " +
                         ShellQuoted(self.string()) + " --max-iterations " +
-                        std::to_string(iterations) + (quick ? " --quick " : " ") +
-                        ShellQuoted(report.string());
+                        std::to_string(iterations) + (quick ? " --quick " : " ");
+  if (!quick) {
+    std::string bench = cl.GetString("bench", "");
+    if (bench.empty()) bench = (self.parent_path().parent_path() / "bench" / "titan-bench").string();
+    if (bench != "none") {
+      if (!fs::is_regular_file(bench)) {
+        throw std::invalid_argument("option --bench: '" + bench +
+                                    "' is not a file (give --bench none for no benchmarks)");
+      }
+      command += "--bench " + ShellQuoted(bench) + " ";
+    }
+  }
+  command += ShellQuoted(report.string());
   std::fprintf(stderr, "dossier: tables (%s)\n", command.c_str());
   const int status = std::system(command.c_str());
   if (status != 0) {

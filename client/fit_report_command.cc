@@ -1,5 +1,7 @@
 // titan-top fit-report: least-squares cubic-spline fits of a thrust/flow table and the paper's
-// Table 2 metrics (sum of squared errors, % of maximum deviation, % difference in area).
+// Table 2 metrics (sum of squared errors, % of maximum deviation, % difference in area), then
+// those of every fit a mission makes at load time (its SRM splines and its mass-property
+// polynomials).
 
 #include <cstdio>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include "common/math/fit_report.h"
 #include "common/math/spline_fit.h"
 #include "common/mission/csv_table.h"
+#include "common/mission/mission.h"
 #include "common/util/command_line.h"
 #include "common/util/data_paths.h"
 
@@ -52,6 +55,11 @@ int RunFitReport(int argc, const char* const* argv) {
         "LIST"},
        {"knots", true, "spline knots per fit (default: 44, as in the paper)", "N"},
        {"show-knots", false, "print the chosen knot locations", ""},
+       {"mission", true,
+        "mission directory whose load-time fits (the SRM splines and the mass-property "
+        "polynomials of every configuration) are printed after the table's (default: "
+        "<data>/missions/titan4; 'none' for the table alone)",
+        "DIR"},
        {"help", false, "show this help", ""}});
   if (cl.Has("help")) {
     std::cout << "Usage: titan-top fit-report [OPTIONS]\n\n" << cl.OptionsHelp();
@@ -84,6 +92,19 @@ int RunFitReport(int argc, const char* const* argv) {
     }
     if (comma == std::string::npos) break;
     start = comma + 1;
+  }
+  const std::string mission_dir = cl.GetString("mission", "");
+  if (mission_dir != "none") {
+    const std::string dir =
+        mission_dir.empty()
+            ? util::ResolveDataDir(cl.GetString("data", ""), TITAN_DATA_DIR) + "/missions/titan4"
+            : mission_dir;
+    const mission::Mission mission = mission::LoadMission(dir);
+    std::cout << "Mission " << mission.name() << " (" << dir
+              << "): the fits made at load time, each against its own table\n\n";
+    for (const auto& f : mission.fit_reports()) {
+      std::cout << f.report.Format("Mission fit: " + f.label) << "\n";
+    }
   }
   return 0;
 }

@@ -128,7 +128,7 @@ add_test(NAME titan_top_plot_thrust_fit_without_gnuplot
 add_test(NAME titan_top_jacobian_nave_3dof_json
          COMMAND titan-top jacobian --method nave --model 3dof --json)
 set_tests_properties(titan_top_jacobian_nave_3dof_json PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"method\": \"nave\".*\"controls\": {.*\"constraints\": {.*\"objective\": [0-9].*\"jacobian\": {[^}]*\"max_q\": {[^}]*\"pitch_rate_2\": -?[0-9][0-9.e+-]*,.*\"gradient\": {.*\"not_covered\": {.*\"columns\": \\[[^{}]*\"stage2_cutoff_true_anomaly\".*\"trajectories\": [1-9].*\"wall_s\": [0-9]")
+  PASS_REGULAR_EXPRESSION "\"method\": \"nave\".*\"controls\": {.*\"constraints\": {.*\"objective\": [0-9].*\"jacobian\": {[^}]*\"max_q\": {[^}]*\"pitch_rate_2\": -?[0-9][0-9.e+-]*,.*\"gradient\": {[^}]*\"stage2_cutoff_true_anomaly\": -?[0-9][0-9.e+-]*[^}]*}.*\"not_covered\": {[^}]*\"rows\": \\[\\],[^}]*\"columns\": \\[\\][^}]*}.*\"trajectories\": [1-9].*\"wall_s\": [0-9]")
 add_test(NAME titan_top_jacobian_rejects_bad_method
          COMMAND ${TITAN_EXPECT_EXIT} 2 "option --method: 'newton' is not nave, central or forward"
                  $<TARGET_FILE:titan-top> jacobian --method newton --model 3dof)

@@ -57,6 +57,8 @@ try:
             problems.append("report: NAVE partials, %s %s: %s entries, %s disagree" % (row[0], row[1], row[2], row[5]))
     if not re.search(r"^\| Six-DOF TOP, NAVE partials \| -?[0-9]+\.[0-9] \| 2145\.2 \| -?[0-9]+\.[0-9] \|", text, re.M):
         problems.append("report: Table 6 has no NAVE row with margins")
+    if not re.search(r"^\| Stage 0, I_yz \(polynomial, degree [0-9]+\) \| [0-9]+ \| [0-9]+ \| [0-9.E+-]+ \|", text, re.M):
+        problems.append("report: Table 2 has no polynomial row with figures")
     if "## Figures" not in text:
         problems.append("report: no Figures section")
     for stem in FIGURES:

@@ -22,6 +22,8 @@ parser = argparse.ArgumentParser(description="Writes the validation report (Mark
 parser.add_argument("paths", nargs="+", help="BUILD_DIR [OUT], or OUT with --top")
 parser.add_argument("--top", help="the titan-top program (default: BUILD_DIR/client/titan-top)")
 parser.add_argument("--quick", action="store_true", help="short Table 6 optimisations")
+parser.add_argument("--bench", help="titan-bench: run the flight, Jacobian and optimisation "
+                    "benchmarks and add their figures with the machine named")
 parser.add_argument("--max-iterations", type=int, default=None,
                     help="Table 6 iteration limit (default: 200, 2 with --quick)")
 args = parser.parse_args()
@@ -179,17 +181,21 @@ def fit_rows():
         sys.exit("titan-top fit-report failed: %s" % run.stderr)
     lines = run.stdout.splitlines()
     rows = []
+    mission_rows = {}
     for i, line in enumerate(lines):
         if line.startswith("Cubic spline fit: ") and i + 3 < len(lines):
             column = line[len("Cubic spline fit: "):].split(" against ")[0]
             cells = [c.strip() for c in lines[i + 3].strip().strip("|").split("|")]
             rows.append((column, cells))
-    if not rows:
+        if line.startswith("Mission fit: ") and i + 3 < len(lines):
+            mission_rows[line[len("Mission fit: "):]] = [
+                c.strip() for c in lines[i + 3].strip().strip("|").split("|")]
+    if not rows or not mission_rows:
         sys.exit("titan-top fit-report printed no fit: %s" % run.stdout)
-    return rows
+    return rows, mission_rows
 
 
-table2 = fit_rows()
+table2, mission_fits = fit_rows()
 paper = [
     ("go_inertial", "Go-inertial", -4.0), ("srm_ignition", "SRM ignition", 0.0),
     ("roll_start", "Roll maneuver to flight azimuth", 6.0), ("roll_end", "End roll maneuver", 9.0),
@@ -331,16 +337,33 @@ if args.quick:
     L += ["**Quick run** (`--quick`): Table 6 with at most %d iterations per optimisation, so its"
           % max_iterations,
           "margins and the statements about them are not those of converged optimisations.", ""]
-L += ["## Table 2: curve-fit accuracy (SRM table)", "",
+L += ["## Table 2: curve-fit accuracy", "",
       "`titan-top fit-report`: the bundled SRM table (one motor) replaced by a least-squares cubic",
-      "spline with the paper's 44 knots; errors normalised by the table's largest value. The",
-      "paper's stage I, stage II and polynomial (mass-property) rows have no counterpart here yet.", "",
+      "spline with the paper's 44 knots, and the mass properties of every configuration replaced",
+      "at load time by polynomials in the gross weight (the mission's own fits, each against its",
+      "own table); errors normalised by the table's largest value. The paper's stage I and stage",
+      "II thrust rows have no counterpart: the bundled LR87 and LR91 are modelled with constant",
+      "vacuum thrust and specific impulse (titan4-public-data.md gives no thrust history for",
+      "them), so there is no table to fit. The paper's polynomial sums of squared errors are",
+      "negative, so its column is a signed sum there; ours is the sum of squares.", "",
       "| sample data | points | knots | sum of squared errors | % of max. deviation | difference in area under curve, % | kind |",
       "|---|---|---|---|---|---|---|",
       "| paper: Stage 0, SRM thrust | 200+ | 44 | 2.861E-4 | 2.860E-1 | -2.274E-2 | paper |"]
 names = {"thrust_vac_N": "Stage 0, SRM vacuum thrust", "flow_kg_s": "Stage 0, SRM propellant flow"}
 for column, cells in table2:
     L.append("| %s | %s | %s | %s | %s | %s | check |" % ((names.get(column, column),) + tuple(cells[:5])))
+for label, name, paper_cells in (("stage0 x_cg", "Stage 0, x c.g.", ("-2.00E-3", "1.041E-2", "-7.346E-3")),
+                                 ("stage0 ixx", "Stage 0, I_xx", ("-7.80E-5", "2.370E+0", "9.489E-2")),
+                                 ("stage0 iyz", "Stage 0, I_yz", ("-9.31E-3", "8.391E-1", "3.217E-1"))):
+    L.append("| paper: %s (polynomial) | | | %s | %s | %s | paper |" % ((name,) + paper_cells))
+    cells = mission_fits[label]
+    L.append("| %s (polynomial, degree %d) | %s | %s | %s | %s | %s | check |" % (
+        (name, int(cells[1]) - 1) + tuple(cells[:5])))
+others = [k for k in mission_fits if "srm" not in k and k not in ("stage0 x_cg", "stage0 ixx", "stage0 iyz")]
+worst = max(others, key=lambda k: float(mission_fits[k][3]))
+L += ["", "The other %d mass-property polynomials of the four configurations (cg, inertias and"
+      % len(others),
+      "products of inertia): the largest %% of max. deviation is %s (%s)." % (mission_fits[worst][3], worst)]
 L += ["",
      "## Table 4: events (calm wind)", "",
      "| event | paper, 6-DOF TOP (0.5 s) | 6-DOF, RKL3 0.5 s | 6-DOF, RKL3 0.04 s | 3-DOF, RKL3 0.5 s | 3-DOF, RKL3 0.04 s | kind |",
@@ -512,7 +535,7 @@ for name, label, controls, wind, p in nave_runs:
             "-" if r["best_relative"] is None else "%.1e" % r["best_relative"], r["spread"],
             agreement(r)))
 L += ["", "Timings are wall-clock on the machine that wrote this file (2 threads); the benchmark",
-      "figures are in docs/benchmarks.md."]
+      "figures are in the Benchmarks section below (a full run) and docs/benchmarks.md."]
 L += [
       "", "## 6-DOF minus 3-DOF (same controls, calm)", "",
       "| quantity | 6-DOF | 3-DOF | difference |", "|---|---|---|---|",
@@ -609,4 +632,45 @@ L += ["", "The bundled program (kick 0.686 deg/s, the 0.70 row scaled by 0.98) i
       "or most of its margin; max q also depends on the SRM thrust against the vehicle mass, and",
       "the UA1207 thrust trace is not public. The criterion is kept (it is physical) and the",
       "differences are stated; the optimiser (Table 1 controls) reshapes stage 0 later."]
+
+
+def machine():
+    """The processor, its cores, the kernel and the load average of the machine."""
+    model = "unknown processor"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    u = os.uname()
+    return "%s, %d cores, %s %s (%s)" % (model, os.cpu_count() or 0, u.sysname, u.release, u.machine)
+
+
+if args.bench and not args.quick:
+    # One run each of the flight, Jacobian and optimisation benchmarks (docs/benchmarks.md says
+    # what each measures); the load average before and after says how busy the machine was.
+    load_before = os.getloadavg()
+    run = subprocess.run([os.path.abspath(args.bench), "--benchmark_format=json",
+                          "--benchmark_filter=BM_Trajectory3Dof$|BM_Trajectory6Dof$|"
+                          "BM_JacobianCentral/1|BM_JacobianNave/1|BM_JacobianNaveStage0/1|"
+                          "BM_JacobianCentralStage0/1|BM_Optimize6DofSevere(Central|Nave)/1"],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        sys.exit("titan-bench failed: %s" % run.stderr)
+    load_after = os.getloadavg()
+    bench = json.loads(run.stdout)
+    L += ["", "## Benchmarks", "",
+          "`titan-bench` (Google Benchmark; what each measures: docs/benchmarks.md), one thread, one",
+          "run each, on %s; load average %.2f before and %.2f after." % (machine(), load_before[0], load_after[0]), "",
+          "| benchmark | wall | CPU | counters |", "|---|---|---|---|"]
+    for b in bench["benchmarks"]:
+        unit = b.get("time_unit", "ns")
+        counters = ", ".join("%s %s" % (k, ("%.6g" % v) if isinstance(v, float) else v)
+                             for k, v in sorted(b.items())
+                             if k in ("iterations_counter", "trajectories", "passes", "evaluations", "jacobians",
+                                      "fallbacks", "margin_lb", "steps", "per_step_ns"))
+        L.append("| `%s` | %.4g %s | %.4g %s | %s |" % (b["name"], b["real_time"], unit, b["cpu_time"], unit,
+                                                      counters))
 open(out_path, "w").write("\n".join(L) + "\n")
