@@ -125,15 +125,19 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
       }
     }
   };
-  auto armed_from = [&](const EventSpec& s) {
-    return s.armed_by.empty() || fired[index.find(s.armed_by)->second];
-  };
+  // The spec that arms each spec (n: none), looked up once rather than at every propagation.
+  std::vector<std::size_t> armed_by(n, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!specs[i].armed_by.empty()) armed_by[i] = index.find(specs[i].armed_by)->second;
+  }
+  auto armed_from = [&](std::size_t i) { return armed_by[i] == n || fired[armed_by[i]]; };
 
   std::vector<std::size_t> condition_spec;   // StopConditions::events index -> spec index
   std::vector<ScheduledOrigin> origins;      // for the listener: one per scheduled time
   std::vector<std::string_view> conditions;  // for the listener: one per condition event
   // Reused from one propagation to the next (their storage is kept).
   StopConditions stop;
+  std::vector<std::size_t> event_spec;  // the spec each stop.events entry was last set for
   std::vector<double> breaks;
   PropagationResult r;
   fire_due();
@@ -156,18 +160,27 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
         }
         continue;
       }
-      if (!armed_from(s)) continue;
+      if (!armed_from(i)) continue;
       if (t >= s.armed_time) {
-        if (events == stop.events.size()) stop.events.emplace_back();
-        ConditionEvent& event = stop.events[events++];
-        event.name = s.name;
-        // The specs outlive the run: the closure holds a pointer to the condition's name (small
-        // enough for std::function to store without allocating).
-        event.condition = [&system, condition = &s.condition](double tt,
-                                                              const Eigen::VectorXd& xx) {
-          return system.Condition(*condition, tt, xx);
-        };
-        event.direction = s.direction;
+        if (events == stop.events.size()) {
+          stop.events.emplace_back();
+          event_spec.push_back(n);
+        }
+        ConditionEvent& event = stop.events[events];
+        // An entry still set for this spec (the same list as the propagation before, as
+        // between most steps) keeps its name and closure.
+        if (event_spec[events] != i) {
+          event_spec[events] = i;
+          event.name = s.name;
+          // The specs outlive the run: the closure holds a pointer to the condition's name
+          // (small enough for std::function to store without allocating).
+          event.condition = [&system, condition = &s.condition](double tt,
+                                                                const Eigen::VectorXd& xx) {
+            return system.Condition(*condition, tt, xx);
+          };
+          event.direction = s.direction;
+        }
+        ++events;
         condition_spec.push_back(i);
         if (listener != nullptr) conditions.push_back(s.condition);
       } else {
@@ -176,6 +189,7 @@ SequenceResult RunSequenceWith(Integrator& integrator, const Options& options, H
       }
     }
     stop.events.resize(events);
+    event_spec.resize(events);
     breaks.clear();
     system.AppendBreakTimes(t, t_max, breaks);
     stop.scheduled_times.insert(stop.scheduled_times.end(), breaks.begin(), breaks.end());
