@@ -5,8 +5,10 @@
 namespace titan::dynamics {
 
 ThrustDirectionPartials ThrustDirection(const TvcDeflection& deflection) {
-  const double tp = std::tan(deflection.pitch);
-  const double ty = std::tan(deflection.yaw);
+  return ThrustDirectionFromTangents(std::tan(deflection.pitch), std::tan(deflection.yaw));
+}
+
+ThrustDirectionPartials ThrustDirectionFromTangents(double tp, double ty) {
   const Eigen::Vector3d u(1.0, -ty, tp);
   const double n = u.norm();
   ThrustDirectionPartials out;
@@ -21,7 +23,11 @@ ThrustDirectionPartials ThrustDirection(const TvcDeflection& deflection) {
 }
 
 Eigen::Vector3d ThrustDirectionVector(const TvcDeflection& deflection) {
-  const Eigen::Vector3d u(1.0, -std::tan(deflection.yaw), std::tan(deflection.pitch));
+  return ThrustDirectionVectorFromTangents(std::tan(deflection.pitch), std::tan(deflection.yaw));
+}
+
+Eigen::Vector3d ThrustDirectionVectorFromTangents(double tan_pitch, double tan_yaw) {
+  const Eigen::Vector3d u(1.0, -tan_yaw, tan_pitch);
   return u / u.norm();
 }
 

@@ -30,6 +30,11 @@ struct ThrustDirectionPartials {
 ThrustDirectionPartials ThrustDirection(const TvcDeflection& deflection);
 //! The direction alone: ThrustDirection(deflection).direction_B bit for bit.
 Eigen::Vector3d ThrustDirectionVector(const TvcDeflection& deflection);
+//! ThrustDirection and ThrustDirectionVector from tan(pitch) and tan(yaw) [-], bit for bit the
+//! same when they are std::tan of the deflection's angles: for callers that share the tangents
+//! between engines deflected alike.
+ThrustDirectionPartials ThrustDirectionFromTangents(double tan_pitch, double tan_yaw);
+Eigen::Vector3d ThrustDirectionVectorFromTangents(double tan_pitch, double tan_yaw);
 
 //! A force and its moment about the cg, body axes.
 struct ForceMoment {

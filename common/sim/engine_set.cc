@@ -1,7 +1,10 @@
 #include "common/sim/engine_set.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "common/dynamics/rigid_body.h"
 #include "common/dynamics/thrust_vector.h"
@@ -50,9 +53,41 @@ EngineSet ActiveEngines(const vehicle::Vehicle& vehicle, bool srm, double srm_ti
   return set;
 }
 
+namespace {
+
+// std::tan of the deflection angles of one ThrustAt call, each distinct angle once: engines
+// with the same roll mixing (the two SRMs in yaw, the two stage I engines in pitch) share
+// their deflection along an axis, and a zero angle (the autopilot loop starts from c = 0) is
+// its own tangent. Bit for bit std::tan.
+class TangentMemo {
+ public:
+  double operator()(double angle) {
+    if (angle == 0.0) return angle;  // tan(+-0) = +-0
+    const auto bits = std::bit_cast<std::uint64_t>(angle);
+    for (int k = 0; k < count_; ++k) {
+      if (bits_[static_cast<std::size_t>(k)] == bits) return tan_[static_cast<std::size_t>(k)];
+    }
+    const double t = std::tan(angle);
+    if (count_ < static_cast<int>(bits_.size())) {
+      bits_[static_cast<std::size_t>(count_)] = bits;
+      tan_[static_cast<std::size_t>(count_)] = t;
+      ++count_;
+    }
+    return t;
+  }
+
+ private:
+  std::array<std::uint64_t, 12> bits_;  // filled below count_
+  std::array<double, 12> tan_;
+  int count_ = 0;
+};
+
+}  // namespace
+
 ThrustLoads ThrustAt(const EngineSet& set, const Eigen::Vector3d& cg_B, const Eigen::Vector3d& c,
                      bool clamp, bool jacobians) {
   ThrustLoads out;
+  TangentMemo tangent;
   for (int k = 0; k < set.count; ++k) {
     const ActiveEngine& e = set.engine[static_cast<std::size_t>(k)];
     double pitch = c[gnc::kPitch] + e.roll_mix[0] * c[gnc::kRoll];
@@ -66,12 +101,13 @@ ThrustLoads ThrustAt(const EngineSet& set, const Eigen::Vector3d& cg_B, const Ei
     out.max_deflection = std::max({out.max_deflection, std::abs(pitch), std::abs(yaw)});
     if (!jacobians) {
       const auto fm = dynamics::EngineForceMoment(
-          e.thrust, dynamics::ThrustDirectionVector({pitch, yaw}), e.point_B, cg_B);
+          e.thrust, dynamics::ThrustDirectionVectorFromTangents(tangent(pitch), tangent(yaw)),
+          e.point_B, cg_B);
       out.force_B += fm.force_B;
       out.moment_B += fm.moment_B;
       continue;
     }
-    const auto d = dynamics::ThrustDirection({pitch, yaw});
+    const auto d = dynamics::ThrustDirectionFromTangents(tangent(pitch), tangent(yaw));
     const auto fm = dynamics::EngineForceMoment(e.thrust, d.direction_B, e.point_B, cg_B);
     out.force_B += fm.force_B;
     out.moment_B += fm.moment_B;
