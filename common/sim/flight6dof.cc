@@ -14,6 +14,7 @@
 #include "common/environment/earth_frames.h"
 #include "common/environment/gravity.h"
 #include "common/math/llt_solve3.h"
+#include "common/math/lu_solve3.h"
 #include "common/math/quaternion.h"
 #include "common/sim/ascent_modes.h"
 #include "common/sim/engine_set.h"
@@ -353,7 +354,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
       const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
                                 Kw.asDiagonal() * math::LltSolve3(inertia_llt, th.d_moment_dc) +
                                 Kn.asDiagonal() * lateral_of * th.d_force_dc;
-      const Eigen::Vector3d step = J.partialPivLu().solve(residual);
+      const Eigen::Vector3d step = math::PartialPivLuSolve3(J, residual);
       c -= step;
       if (step.lpNorm<Eigen::Infinity>() < 1e-14) break;
     }
