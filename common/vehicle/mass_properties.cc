@@ -54,6 +54,19 @@ MassPropertiesModel::MassPropertiesModel(std::string name, std::vector<math::Pol
       !payload.radii_of_gyration.allFinite()) {
     throw std::invalid_argument(prefix + "payload correction must be finite");
   }
+  for (const auto& fit : fits_) {
+    horner_terms_ = std::max(horner_terms_, fit.coefficients().size());
+  }
+  constexpr std::size_t kColumns = kMassPropertyColumnCount;
+  horner_.assign(horner_terms_ * kColumns, 0.0);
+  for (std::size_t c = 0; c < kColumns; ++c) {
+    const auto& coefficients = fits_[c].coefficients();
+    for (std::size_t k = 0; k < coefficients.size(); ++k) {
+      horner_[k * kColumns + c] = coefficients[k];
+    }
+    fit_x_min_[c] = fits_[c].x_min();
+    fit_x_max_[c] = fits_[c].x_max();
+  }
 }
 
 MassProperties MassPropertiesModel::Evaluate(double mass) const {
@@ -68,13 +81,24 @@ MassProperties MassPropertiesModel::Evaluate(double mass) const {
   }
   const bool clamped = table_mass < mass_min_ || table_mass > mass_max_;
   const double m_eval = std::clamp(table_mass, mass_min_, mass_max_);
-  double v[kMassPropertyColumnCount];
-  double d[kMassPropertyColumnCount];
-  for (int k = 0; k < kMassPropertyColumnCount; ++k) {
-    const math::ValueSlope e = fits_[static_cast<std::size_t>(k)].Evaluate(m_eval);
-    v[k] = e.value;
-    d[k] = clamped ? 0.0 : e.slope;
+  // Polynomial::Evaluate of every fit at m_eval, term for term, in one loop over the columns.
+  constexpr std::size_t kColumns = kMassPropertyColumnCount;
+  std::array<double, kColumns> u;
+  std::array<double, kColumns> du_dx;
+  for (std::size_t c = 0; c < kColumns; ++c) {
+    du_dx[c] = 2.0 / (fit_x_max_[c] - fit_x_min_[c]);
+    u[c] = (2.0 * m_eval - fit_x_min_[c] - fit_x_max_[c]) / (fit_x_max_[c] - fit_x_min_[c]);
   }
+  std::array<double, kColumns> v{};  // the values, p of the Horner loop
+  std::array<double, kColumns> d{};  // the slopes in scaled x, dp of the loop
+  for (std::size_t k = horner_terms_; k-- > 0;) {
+    const double* coefficient = horner_.data() + k * kColumns;
+    for (std::size_t c = 0; c < kColumns; ++c) {
+      d[c] = d[c] * u[c] + v[c];
+      v[c] = v[c] * u[c] + coefficient[c];
+    }
+  }
+  for (std::size_t c = 0; c < kColumns; ++c) d[c] = clamped ? 0.0 : d[c] * du_dx[c];
   MassProperties out;
   out.mass = mass;
   const Eigen::Vector3d c_t(v[kXcg], v[kYcg], v[kZcg]);

@@ -11,6 +11,7 @@
 // symmetric matrix usable directly in h = I w).
 
 #include <Eigen/Dense>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,14 @@ class MassPropertiesModel {
   double mass_min_;
   double mass_max_;
   PayloadCorrection payload_;
+  //! The fits laid out for evaluating every column in one Horner loop (independent sums the
+  //! processor overlaps): coefficient k of column c at horner_[k * kMassPropertyColumnCount + c],
+  //! zero above a column's degree (a leading zero leaves Horner's sums exactly as they start),
+  //! and per column the fit's scaled-x range [kg].
+  std::vector<double> horner_;
+  std::size_t horner_terms_ = 0;
+  std::array<double, kMassPropertyColumnCount> fit_x_min_{};
+  std::array<double, kMassPropertyColumnCount> fit_x_max_{};
 };
 
 }  // namespace titan::vehicle
