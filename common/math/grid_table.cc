@@ -311,12 +311,19 @@ inline double InteriorSlopeValue(double h0, double h1, double del0, double del1)
   return (w1 + w2) / (w1 / del0 + w2 / del1);
 }
 
-// 1-D PCHIP along an axis other than the last of the stencil values y (n nodes on the axis).
+// 1-D PCHIP along an axis other than the last of the stencil values y (n nodes on the axis;
+// kCount = q.count stencil nodes, fixed at compile time so that the loops unroll).
+template <std::size_t kCount>
 inline double CubicAlongValue(std::size_t n, const AxisQuery& q,
                               const std::array<double, kMaxStencil>& y) {
   const std::array<double, kMaxStencil - 1>& h = q.h;
-  std::array<double, kMaxStencil - 1> del;  // entries below q.count - 1 are filled
-  for (std::size_t s = 0; s + 1 < q.count; ++s) del[s] = (y[s + 1] - y[s]) / h[s];
+  std::array<double, kMaxStencil - 1> del;  // entries below kCount - 1 are filled
+  for (std::size_t s = 0; s + 1 < kCount; ++s) del[s] = (y[s + 1] - y[s]) / h[s];
+  if constexpr (kCount == 2) {
+    // Two stencil nodes only on a two-node axis (LocateOnAxis): both slopes are the secant.
+    static_cast<void>(n);
+    return Hermite(q.w, y[0], del[0], y[1], del[0]);
+  }
   std::array<double, 2> d;
   for (std::size_t e = 0; e < 2; ++e) {
     const std::size_t k = q.interval + e;
@@ -333,6 +340,29 @@ inline double CubicAlongValue(std::size_t n, const AxisQuery& q,
   }
   const std::size_t s0 = q.interval - q.first;
   return Hermite(q.w, y[s0], d[0], y[s0 + 1], d[1]);
+}
+
+template <int N, int A, bool kCubic>
+[[gnu::always_inline]] inline double ReduceValue(const std::array<std::vector<double>, N>& axes,
+                                                 const double* values, const double* slopes,
+                                                 const std::array<std::size_t, N>& strides,
+                                                 const std::array<AxisQuery, N>& q,
+                                                 std::size_t offset);
+
+// The cubic reduction along axis A (not the last) over a stencil of kCount nodes: the stencil
+// values from axis A + 1, then PCHIP along A.
+template <int N, int A, std::size_t kCount>
+[[gnu::always_inline]] inline double ReduceStencilValue(
+    const std::array<std::vector<double>, N>& axes, const double* values, const double* slopes,
+    const std::array<std::size_t, N>& strides, const std::array<AxisQuery, N>& q,
+    std::size_t offset) {
+  const AxisQuery& qa = q[A];
+  std::array<double, kMaxStencil> y;  // entries below kCount are filled
+  for (std::size_t s = 0; s < kCount; ++s) {
+    y[s] = ReduceValue<N, A + 1, true>(axes, values, slopes, strides, q,
+                                       offset + (qa.first + s) * strides[A]);
+  }
+  return CubicAlongValue<kCount>(axes[A].size(), qa, y);
 }
 
 // Reduce without the gradient.
@@ -360,17 +390,22 @@ template <int N, int A, bool kCubic>
     } else {
       return y0 + (y1 - y0) * qa.t;
     }
+  } else if constexpr (kCubic) {
+    // The stencil has 2 to 4 nodes (LocateOnAxis).
+    switch (qa.count) {
+      case 4:
+        return ReduceStencilValue<N, A, 4>(axes, values, slopes, strides, q, offset);
+      case 3:
+        return ReduceStencilValue<N, A, 3>(axes, values, slopes, strides, q, offset);
+      default:
+        return ReduceStencilValue<N, A, 2>(axes, values, slopes, strides, q, offset);
+    }
   } else {
-    std::array<double, kMaxStencil> y;  // entries below qa.count are filled
-    for (std::size_t s = 0; s < qa.count; ++s) {
-      y[s] = ReduceValue<N, A + 1, kCubic>(axes, values, slopes, strides, q,
-                                           offset + (qa.first + s) * strides[A]);
-    }
-    if constexpr (kCubic) {
-      return CubicAlongValue(axes[A].size(), qa, y);
-    } else {
-      return y[0] + (y[1] - y[0]) * qa.t;
-    }
+    const double y0 = ReduceValue<N, A + 1, kCubic>(axes, values, slopes, strides, q,
+                                                    offset + qa.first * strides[A]);
+    const double y1 = ReduceValue<N, A + 1, kCubic>(axes, values, slopes, strides, q,
+                                                    offset + (qa.first + 1) * strides[A]);
+    return y0 + (y1 - y0) * qa.t;
   }
 }
 
