@@ -89,14 +89,29 @@ MassProperties MassPropertiesModel::Evaluate(double mass) const {
     du_dx[c] = 2.0 / (fit_x_max_[c] - fit_x_min_[c]);
     u[c] = (2.0 * m_eval - fit_x_min_[c] - fit_x_max_[c]) / (fit_x_max_[c] - fit_x_min_[c]);
   }
-  std::array<double, kColumns> v{};  // the values, p of the Horner loop
-  std::array<double, kColumns> d{};  // the slopes in scaled x, dp of the loop
-  for (std::size_t k = horner_terms_; k-- > 0;) {
-    const double* coefficient = horner_.data() + k * kColumns;
-    for (std::size_t c = 0; c < kColumns; ++c) {
-      d[c] = d[c] * u[c] + v[c];
-      v[c] = v[c] * u[c] + coefficient[c];
+  std::array<double, kColumns> v;  // the values, p of the Horner loop
+  std::array<double, kColumns> d;  // the slopes in scaled x, dp of the loop
+  // Three columns at a time, their sums in registers.
+  static_assert(kColumns % 3 == 0);
+  for (std::size_t c = 0; c < kColumns; c += 3) {
+    double p0 = 0.0, p1 = 0.0, p2 = 0.0;
+    double dp0 = 0.0, dp1 = 0.0, dp2 = 0.0;
+    const double u0 = u[c], u1 = u[c + 1], u2 = u[c + 2];
+    for (std::size_t k = horner_terms_; k-- > 0;) {
+      const double* coefficient = horner_.data() + k * kColumns + c;
+      dp0 = dp0 * u0 + p0;
+      dp1 = dp1 * u1 + p1;
+      dp2 = dp2 * u2 + p2;
+      p0 = p0 * u0 + coefficient[0];
+      p1 = p1 * u1 + coefficient[1];
+      p2 = p2 * u2 + coefficient[2];
     }
+    v[c] = p0;
+    v[c + 1] = p1;
+    v[c + 2] = p2;
+    d[c] = dp0;
+    d[c + 1] = dp1;
+    d[c + 2] = dp2;
   }
   for (std::size_t c = 0; c < kColumns; ++c) d[c] = clamped ? 0.0 : d[c] * du_dx[c];
   MassProperties out;
