@@ -106,6 +106,61 @@ void ExactThrustIntegrals(const GaussLegendreRule& rule, double ve, const S& tau
   }
 }
 
+// ExactThrustIntegrals on doubles: the template's arithmetic, operation for operation (the
+// squared norm summed left to right, as Eigen does), node by node in arrays so that the
+// processor does two nodes per instruction, then the sums over the nodes in the template's
+// order. Bit for bit the template's; this loop runs at every iteration of every solve.
+void ExactThrustIntegrals(const GaussLegendreRule& rule, double ve, const double& tau,
+                          const double& t_go, const Vec3<double>& lambda,
+                          const Vec3<double>& lambda_dot, const double& k, Vec3<double>& v_thrust,
+                          Vec3<double>& r_thrust) {
+  constexpr std::size_t kNodes = kQuadraturePoints;
+  const double l0 = lambda.x(), l1 = lambda.y(), l2 = lambda.z();
+  const double d0 = lambda_dot.x(), d1 = lambda_dot.y(), d2 = lambda_dot.z();
+  const double half = 0.5 * t_go;
+  // Per node: the law's direction before normalisation u, ve / (tau - s), the weights of the
+  // velocity and displacement integrals.
+  std::array<double, kNodes> u0, u1, u2, c, w_v, w_r, norm;
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    const double s = half * (1.0 + rule.x[i]);
+    const double sk = s - k;
+    u0[i] = l0 + d0 * sk;
+    u1[i] = l1 + d1 * sk;
+    u2[i] = l2 + d2 * sk;
+    c[i] = ve / (tau - s);
+    w_v[i] = half * rule.w[i];
+    w_r[i] = w_v[i] * (t_go - s);
+  }
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    norm[i] = u0[i] * u0[i] + u1[i] * u1[i] + u2[i] * u2[i];
+  }
+  for (std::size_t i = 0; i < kNodes; ++i) norm[i] = std::sqrt(norm[i]);
+  // The thrust acceleration a = c u / |u|, times each weight: the terms of the two sums.
+  std::array<double, kNodes> v0, v1, v2, r0, r1, r2;
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    const double a0 = c[i] * (u0[i] / norm[i]);
+    const double a1 = c[i] * (u1[i] / norm[i]);
+    const double a2 = c[i] * (u2[i] / norm[i]);
+    v0[i] = w_v[i] * a0;
+    v1[i] = w_v[i] * a1;
+    v2[i] = w_v[i] * a2;
+    r0[i] = w_r[i] * a0;
+    r1[i] = w_r[i] * a1;
+    r2[i] = w_r[i] * a2;
+  }
+  double sv0 = 0.0, sv1 = 0.0, sv2 = 0.0, sr0 = 0.0, sr1 = 0.0, sr2 = 0.0;
+  for (std::size_t i = 0; i < kNodes; ++i) {
+    sv0 += v0[i];
+    sv1 += v1[i];
+    sv2 += v2[i];
+    sr0 += r0[i];
+    sr1 += r1[i];
+    sr2 += r2[i];
+  }
+  v_thrust = Vec3<double>(sv0, sv1, sv2);
+  r_thrust = Vec3<double>(sr0, sr1, sr2);
+}
+
 template <typename S>
 Vec3<S> PointMassGravity(const Vec3<S>& r, double mu) {
   const S rn = Norm(r);
