@@ -314,8 +314,8 @@ inline double InteriorSlopeValue(double h0, double h1, double del0, double del1)
 // 1-D PCHIP along an axis other than the last of the stencil values y (n nodes on the axis;
 // kCount = q.count stencil nodes, fixed at compile time so that the loops unroll).
 template <std::size_t kCount>
-inline double CubicAlongValue(std::size_t n, const AxisQuery& q,
-                              const std::array<double, kMaxStencil>& y) {
+[[gnu::always_inline]] inline double CubicAlongValue(std::size_t n, const AxisQuery& q,
+                                                     const std::array<double, kMaxStencil>& y) {
   const std::array<double, kMaxStencil - 1>& h = q.h;
   std::array<double, kMaxStencil - 1> del;  // entries below kCount - 1 are filled
   for (std::size_t s = 0; s + 1 < kCount; ++s) del[s] = (y[s + 1] - y[s]) / h[s];
