@@ -653,7 +653,7 @@ if args.bench and not args.quick:
     # what each measures); the load average before and after says how busy the machine was.
     load_before = os.getloadavg()
     run = subprocess.run([os.path.abspath(args.bench), "--benchmark_format=json",
-                          "--benchmark_filter=BM_Trajectory3Dof$|BM_Trajectory6Dof$|"
+                          "--benchmark_filter=BM_Trajectory(3|6)Dof$|"
                           "BM_JacobianCentral/1|BM_JacobianNave/1|BM_JacobianNaveStage0/1|"
                           "BM_JacobianCentralStage0/1|BM_Optimize6DofSevere(Central|Nave)/1"],
                          capture_output=True, text=True)
@@ -669,8 +669,11 @@ if args.bench and not args.quick:
         unit = b.get("time_unit", "ns")
         counters = ", ".join("%s %s" % (k, ("%.6g" % v) if isinstance(v, float) else v)
                              for k, v in sorted(b.items())
-                             if k in ("iterations_counter", "trajectories", "passes", "evaluations", "jacobians",
-                                      "fallbacks", "margin_lb", "steps", "per_step_ns"))
-        L.append("| `%s` | %.4g %s | %.4g %s | %s |" % (b["name"], b["real_time"], unit, b["cpu_time"], unit,
+                             if k in ("trajectories", "passes", "evaluations", "jacobians",
+                                      "fallbacks", "margin_lb", "steps"))
+        if "per_step_ns" in b:  # a rate counter, inverted: seconds per step in the JSON
+            counters += ", %.3g us per step" % (b["per_step_ns"] * 1e6)
+        name = b["name"].replace("/iterations:1", "").replace("/real_time", "")
+        L.append("| `%s` | %.4g %s | %.4g %s | %s |" % (name, b["real_time"], unit, b["cpu_time"], unit,
                                                       counters))
 open(out_path, "w").write("\n".join(L) + "\n")
