@@ -51,7 +51,7 @@ tg::SolverOptions CentralOptions(int threads) {
 // The variational passes' executor: one after the other (1), or on threads.
 tg::FiniteDifferenceOptions::ParallelFor Threads(long threads) {
   if (threads <= 1) return {};
-  return tg::ThreadPerTaskExecutor();
+  return tg::ThreadPerTaskExecutor(static_cast<int>(threads));
 }
 
 void BM_JacobianCentral(benchmark::State& state) {
@@ -239,9 +239,7 @@ void BM_Optimize6DofSevereNave(benchmark::State& state) {
   tg::SolverOptions options = CentralOptions(threads);
   options.use_problem_gradients = true;
   options.problem_gradients_on_request = true;
-  tg::NaveProblem::Options nave;
-  nave.fallback = options.gradients;
-  nave.parallel_for = Threads(threads);
+  const tg::NaveProblem::Options nave = tg::NaveOptionsFrom(options.gradients);
   tg::SolverSummary summary;
   tg::NaveProblem::Counters counters;
   for (auto _ : state) {

@@ -142,7 +142,8 @@ int RunDossier(int argc, const char* const* argv) {
                         std::to_string(iterations) + (quick ? " --quick " : " ");
   if (!quick) {
     std::string bench = cl.GetString("bench", "");
-    if (bench.empty()) bench = (self.parent_path().parent_path() / "bench" / "titan-bench").string();
+    if (bench.empty())
+      bench = (self.parent_path().parent_path() / "bench" / "titan-bench").string();
     if (bench != "none") {
       if (!fs::is_regular_file(bench)) {
         throw std::invalid_argument("option --bench: '" + bench +

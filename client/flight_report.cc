@@ -62,6 +62,14 @@ void ReadSolverLimits(const util::CommandLine& cl, int default_max_iterations,
 
 util::Json NumberOrNull(double v) { return std::isfinite(v) ? util::Json(v) : util::Json(); }
 
+Eigen::VectorXd ControlsFromOption(const util::CommandLine& cl, const std::string& option,
+                                   const targeting::TargetingSpec& spec, Eigen::VectorXd seed) {
+  if (!cl.Has(option)) return seed;
+  const std::string path = cl.GetString(option, "");
+  return targeting::ApplyNamedControls(spec, targeting::ReadNamedControlsFile(path),
+                                       std::move(seed), path + ": controls");
+}
+
 FlightInputs LoadFlightInputs(const util::CommandLine& cl, const char* bundled_data_dir,
                               const char* default_wind) {
   std::string data;

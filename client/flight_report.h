@@ -34,6 +34,12 @@ std::vector<util::OptionSpec> SolverLimitOptions(int default_max_iterations);
 void ReadSolverLimits(const util::CommandLine& cl, int default_max_iterations,
                       targeting::SolverOptions* options);
 
+//! `seed` with the controls of the JSON file given by option `option` ({"controls": {name:
+//! value}}, each control's own unit) applied, or `seed` if the option is absent; throws
+//! std::invalid_argument naming the file and the control.
+Eigen::VectorXd ControlsFromOption(const util::CommandLine& cl, const std::string& option,
+                                   const targeting::TargetingSpec& spec, Eigen::VectorXd seed);
+
 //! v, or null where it is not finite (JSON has no infinity or NaN).
 util::Json NumberOrNull(double v);
 

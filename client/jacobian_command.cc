@@ -11,7 +11,6 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -42,20 +41,9 @@ struct JacobianAtPoint {
 
 JacobianAtPoint ByNave(const targeting::TrajectoryProblem& problem, const Eigen::VectorXd& x,
                        int threads) {
+  // One thread per pass (two for the bundled problem); at most `threads` at a time.
   targeting::FiniteDifferenceOptions::ParallelFor parallel;
-  if (threads > 1) {
-    // One thread per pass (two for the bundled problem); at most `threads` at a time.
-    parallel = [threads](int count, const std::function<void(int)>& task) {
-      for (int first = 0; first < count; first += threads) {
-        std::vector<std::thread> pool;
-        for (int k = first + 1; k < std::min(count, first + threads); ++k) {
-          pool.emplace_back(task, k);
-        }
-        task(first);
-        for (auto& t : pool) t.join();
-      }
-    };
-  }
+  if (threads > 1) parallel = targeting::ThreadPerTaskExecutor(threads);
   const targeting::NavePartials p = targeting::ComputeNavePartials(problem, x, parallel);
   JacobianAtPoint out;
   out.constraints = p.constraints;
@@ -177,12 +165,7 @@ int RunJacobian(int argc, const char* const* argv) {
   const targeting::TrajectoryProblem problem(
       inputs.mission, spec, &inputs.wind,
       model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof);
-  Eigen::VectorXd x = problem.Seed();
-  if (cl.Has("controls")) {
-    const std::string path = cl.GetString("controls", "");
-    x = targeting::ApplyNamedControls(spec, targeting::ReadNamedControlsFile(path), std::move(x),
-                                      path + ": controls");
-  }
+  const Eigen::VectorXd x = ControlsFromOption(cl, "controls", spec, problem.Seed());
 
   const auto start = std::chrono::steady_clock::now();
   const JacobianAtPoint d =

@@ -99,20 +99,12 @@ int RunOptimize(int argc, const char* const* argv) {
   // the points the pass does not cover.
   std::optional<targeting::NaveProblem> nave;
   if (gradients == "nave") {
-    targeting::NaveProblem::Options o;
-    o.fallback = options.gradients;
-    if (options.gradients.threads > 1) o.parallel_for = targeting::ThreadPerTaskExecutor();
-    nave.emplace(problem, o);
+    nave.emplace(problem, targeting::NaveOptionsFrom(options.gradients));
     options.use_problem_gradients = true;
     options.problem_gradients_on_request = true;
   }
   const targeting::Problem& solved = nave ? static_cast<const targeting::Problem&>(*nave) : problem;
-  Eigen::VectorXd seed = problem.Seed();
-  if (cl.Has("seeds")) {
-    const std::string path = cl.GetString("seeds", "");
-    seed = targeting::ApplyNamedControls(spec, targeting::ReadNamedControlsFile(path),
-                                         std::move(seed), path + ": controls");
-  }
+  const Eigen::VectorXd seed = ControlsFromOption(cl, "seeds", spec, problem.Seed());
 
   const auto start = std::chrono::steady_clock::now();
   options.clock_s = [start] {

@@ -10,7 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -102,24 +101,12 @@ int RunPartials(int argc, const char* const* argv) {
   const targeting::TrajectoryProblem problem(
       inputs.mission, spec, &inputs.wind,
       model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof);
-  Eigen::VectorXd x = problem.Seed();
-  if (cl.Has("controls")) {
-    const std::string path = cl.GetString("controls", "");
-    x = targeting::ApplyNamedControls(spec, targeting::ReadNamedControlsFile(path), std::move(x),
-                                      path + ": controls");
-  }
+  const Eigen::VectorXd x = ControlsFromOption(cl, "controls", spec, problem.Seed());
 
   targeting::FiniteDifferenceOptions base;
   base.threads = threads;
   targeting::FiniteDifferenceOptions::ParallelFor parallel;
-  if (threads > 1) {
-    parallel = [](int count, const std::function<void(int)>& task) {
-      std::vector<std::thread> pool;
-      for (int k = 1; k < count; ++k) pool.emplace_back(task, k);
-      task(0);
-      for (auto& t : pool) t.join();
-    };
-  }
+  if (threads > 1) parallel = targeting::ThreadPerTaskExecutor(threads);
   auto start = std::chrono::steady_clock::now();
   const targeting::NavePartials nave = targeting::ComputeNavePartials(problem, x, parallel);
   const double nave_s = Since(start);

@@ -90,10 +90,7 @@ RunTable OptimiseHistory(const mission::Mission& mission, const environment::Win
   const targeting::TrajectoryProblem problem(mission, spec, wind, targeting::FlightModel::k6Dof);
   std::optional<targeting::NaveProblem> with_nave;
   if (nave) {
-    targeting::NaveProblem::Options o;
-    o.fallback = options.gradients;
-    if (options.gradients.threads > 1) o.parallel_for = targeting::ThreadPerTaskExecutor();
-    with_nave.emplace(problem, o);
+    with_nave.emplace(problem, targeting::NaveOptionsFrom(options.gradients));
     options.use_problem_gradients = true;
     options.problem_gradients_on_request = true;
   }

@@ -229,13 +229,8 @@ int RunTable6(int argc, const char* const* argv) {
     c6 = Optimise(six, fitted.x, options, "6-DOF from 3-DOF, " + where);
     JudgeIn6Dof(mission, six, &c6);
     // The same optimisation with the NAVE partials (central differences at a point the
-    // variational pass does not cover; none did in the runs of docs/validation.md).
-    targeting::NaveProblem::Options nave_options;
-    nave_options.fallback = options.gradients;
-    if (options.gradients.threads > 1) {
-      nave_options.parallel_for = targeting::ThreadPerTaskExecutor();
-    }
-    const targeting::NaveProblem six_nave(six, nave_options);
+    // variational pass does not cover, counted).
+    const targeting::NaveProblem six_nave(six, targeting::NaveOptionsFrom(options.gradients));
     targeting::SolverOptions nave_solver = options;
     nave_solver.use_problem_gradients = true;
     nave_solver.problem_gradients_on_request = true;

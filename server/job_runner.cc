@@ -70,22 +70,7 @@ titan::Result RunOptimisation(
         job.model == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof;
     const targeting::TrajectoryProblem problem(*job.mission, *job.spec, job.wind.get(), model, {},
                                                job.autopilot.get());
-    targeting::NaveProblem::Options nave_options;
-    nave_options.fallback.scheme = targeting::FiniteDifferenceOptions::kCentral;
-    nave_options.fallback.relative_step = kRelativeStep;
-    nave_options.fallback.threads = std::max(1, pool.size());
-    nave_options.parallel_for = [&pool](int count, const std::function<void(int)>& task) {
-      pool.ParallelFor(count, task);
-    };
-    nave_options.fallback.parallel_for = nave_options.parallel_for;
-    const bool nave = job.gradient_method == "nave";
-    std::optional<targeting::NaveProblem> nave_problem;
-    if (nave) nave_problem.emplace(problem, nave_options);
-    const StoppableProblem stoppable(
-        nave ? static_cast<const targeting::Problem&>(*nave_problem) : problem, *job.stop);
     targeting::SolverOptions options;
-    options.use_problem_gradients = nave;
-    options.problem_gradients_on_request = true;
     options.max_iterations = job.max_iterations;
     options.max_time_s = job.max_time_s;
     options.ftol_rel = job.ftol_rel;
@@ -95,6 +80,15 @@ titan::Result RunOptimisation(
     options.gradients.parallel_for = [&pool](int count, const std::function<void(int)>& task) {
       pool.ParallelFor(count, task);
     };
+    // NAVE: the variational passes on the same pool, central differences (job.scheme) at a
+    // point they do not cover.
+    const bool nave = job.gradient_method == "nave";
+    std::optional<targeting::NaveProblem> nave_problem;
+    if (nave) nave_problem.emplace(problem, targeting::NaveOptionsFrom(options.gradients));
+    options.use_problem_gradients = nave;
+    options.problem_gradients_on_request = true;
+    const StoppableProblem stoppable(
+        nave ? static_cast<const targeting::Problem&>(*nave_problem) : problem, *job.stop);
     options.progress = progress;
     const JobStop* stop = job.stop.get();
     options.stop_requested = [stop] { return stop->Requested(); };

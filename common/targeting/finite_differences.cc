@@ -157,12 +157,15 @@ bool FiniteDifferenceOptions::Validate(std::string* why) const {
   return true;
 }
 
-FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor() {
-  return [](int count, const std::function<void(int)>& task) {
-    std::vector<std::thread> pool;
-    for (int k = 1; k < count; ++k) pool.emplace_back(task, k);
-    if (count > 0) task(0);
-    for (std::thread& t : pool) t.join();
+FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor(int max_threads) {
+  return [max_threads](int count, const std::function<void(int)>& task) {
+    const int batch = max_threads > 0 ? max_threads : std::max(count, 1);
+    for (int first = 0; first < count; first += batch) {
+      std::vector<std::thread> pool;
+      for (int k = first + 1; k < std::min(count, first + batch); ++k) pool.emplace_back(task, k);
+      task(first);
+      for (std::thread& t : pool) t.join();
+    }
   };
 }
 

@@ -57,9 +57,10 @@ struct FiniteDifferenceOptions {
   bool Validate(std::string* why) const;
 };
 
-//! An executor for FiniteDifferenceOptions::parallel_for (and the NAVE passes): task(0) on the
-//! calling thread, the others on std::threads started for the call and joined before it returns.
-FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor();
+//! An executor for FiniteDifferenceOptions::parallel_for (and the NAVE passes): the tasks in
+//! batches of at most max_threads (0: all at once), each batch's first on the calling thread and
+//! the others on std::threads started for it and joined before the next batch.
+FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor(int max_threads = 0);
 
 //! Jacobian estimate.
 struct FiniteDifferenceResult {

@@ -23,6 +23,16 @@ NaveProblem::NaveProblem(const TrajectoryProblem& inner, Options options)
   }
 }
 
+NaveProblem::Options NaveOptionsFrom(const FiniteDifferenceOptions& gradients) {
+  NaveProblem::Options o;
+  o.fallback = gradients;
+  o.parallel_for = gradients.parallel_for;
+  if (!o.parallel_for && gradients.threads > 1) {
+    o.parallel_for = ThreadPerTaskExecutor(gradients.threads);
+  }
+  return o;
+}
+
 NaveProblem::Counters NaveProblem::counters() const {
   Counters c;
   c.gradients = gradients_.load();

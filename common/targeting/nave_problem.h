@@ -64,4 +64,8 @@ class NaveProblem final : public Problem {
   mutable std::atomic<int> fallback_evaluations_{0};
 };
 
+//! Options that follow a solver's finite differences: `gradients` as the fallback, the passes on
+//! its executor, or without one (and with more than one thread) on threads started per call.
+NaveProblem::Options NaveOptionsFrom(const FiniteDifferenceOptions& gradients);
+
 }  // namespace titan::targeting
