@@ -241,9 +241,10 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     recent_controls_next_ = 0;
   }
 
-  // The variational pass evaluates the same stage states as the double step it follows (their
-  // values are the double's when the jets' values are): the autopilot's converged deflections
-  // of the last evaluations are kept for it, within one mode (InvalidateCache clears them).
+  // The variational pass evaluates the stage states of the double step it follows (the jets'
+  // values equal the double's there), so the autopilot's converged deflections of the last
+  // evaluations are kept for it, within one mode (InvalidateCache clears them); a state not
+  // among them is evaluated afresh.
   struct RecentControl {
     double t = 0.0;
     Eigen::VectorXd x;
