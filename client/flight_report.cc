@@ -44,12 +44,24 @@ std::vector<util::OptionSpec> SolverLimitOptions(int default_max_iterations) {
            "finite-difference step as a fraction of each control's scale (default: 1e-6)", "F"}};
 }
 
+std::string ReadModelName(const util::CommandLine& cl) {
+  const std::string model = cl.GetString("model", "6dof");
+  if (model != "3dof" && model != "6dof") {
+    throw std::invalid_argument("option --model: '" + model + "' is not 6dof or 3dof");
+  }
+  return model;
+}
+
+int ReadThreads(const util::CommandLine& cl) {
+  const long threads = cl.GetInt("threads", 2);
+  if (threads < 1 || threads > 64)
+    throw std::invalid_argument("option --threads: must be in 1..64");
+  return static_cast<int>(threads);
+}
+
 void ReadSolverLimits(const util::CommandLine& cl, int default_max_iterations,
                       targeting::SolverOptions* options) {
-  options->gradients.threads = static_cast<int>(cl.GetInt("threads", 2));
-  if (options->gradients.threads < 1 || options->gradients.threads > 64) {
-    throw std::invalid_argument("option --threads: must be in 1..64");
-  }
+  options->gradients.threads = ReadThreads(cl);
   // Steps of 1e-6 of each control's scale by default (the solver's default); measured on the
   // bundled calm problem, 1e-4 ended infeasible where 1e-6 converged (docs/validation.md).
   options->gradients.relative_step = cl.GetDouble("fd-step", 1e-6);

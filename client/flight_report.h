@@ -26,6 +26,11 @@ struct FlightInputs {
 //! directory) and --data.
 std::vector<util::OptionSpec> FlightInputOptions(const char* default_wind = "winds/calm.csv");
 
+//! --model: "6dof" (the default) or "3dof"; throws std::invalid_argument naming the option.
+std::string ReadModelName(const util::CommandLine& cl);
+//! --threads: 1..64 (default 2); throws std::invalid_argument naming the option.
+int ReadThreads(const util::CommandLine& cl);
+
 //! The option specs of ReadSolverLimits.
 std::vector<util::OptionSpec> SolverLimitOptions(int default_max_iterations);
 

@@ -143,14 +143,8 @@ int RunJacobian(int argc, const char* const* argv) {
     throw std::invalid_argument("option --method: '" + method +
                                 "' is not nave, central or forward");
   }
-  const std::string model_name = cl.GetString("model", "6dof");
-  if (model_name != "3dof" && model_name != "6dof") {
-    throw std::invalid_argument("option --model: '" + model_name + "' is not 6dof or 3dof");
-  }
-  const int threads = static_cast<int>(cl.GetInt("threads", 2));
-  if (threads < 1 || threads > 64) {
-    throw std::invalid_argument("option --threads: must be in 1..64");
-  }
+  const std::string model_name = ReadModelName(cl);
+  const int threads = ReadThreads(cl);
   targeting::FiniteDifferenceOptions fd;
   fd.scheme = method == "forward" ? targeting::FiniteDifferenceOptions::kForward
                                   : targeting::FiniteDifferenceOptions::kCentral;

@@ -57,10 +57,7 @@ int RunOptimize(int argc, const char* const* argv) {
   if (!cl.positional().empty()) {
     throw std::invalid_argument("unexpected argument '" + cl.positional().front() + "'");
   }
-  const std::string model_name = cl.GetString("model", "6dof");
-  if (model_name != "3dof" && model_name != "6dof") {
-    throw std::invalid_argument("option --model: '" + model_name + "' is not 6dof or 3dof");
-  }
+  const std::string model_name = ReadModelName(cl);
   const auto model =
       model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof;
   targeting::SolverOptions options;

@@ -87,14 +87,8 @@ int RunPartials(int argc, const char* const* argv) {
   if (!cl.positional().empty()) {
     throw std::invalid_argument("unexpected argument '" + cl.positional().front() + "'");
   }
-  const std::string model_name = cl.GetString("model", "6dof");
-  if (model_name != "3dof" && model_name != "6dof") {
-    throw std::invalid_argument("option --model: '" + model_name + "' is not 6dof or 3dof");
-  }
-  const int threads = static_cast<int>(cl.GetDouble("threads", 2));
-  if (threads < 1 || threads > 64) {
-    throw std::invalid_argument("option --threads: must be in 1..64");
-  }
+  const std::string model_name = ReadModelName(cl);
+  const int threads = ReadThreads(cl);
   const std::vector<double> steps = ParseSteps(cl.GetString("steps", "0.1,0.01,0.001"));
   const FlightInputs inputs = LoadFlightInputs(cl, TITAN_DATA_DIR);
   const auto spec = targeting::LoadTargetingSpec(inputs.mission);

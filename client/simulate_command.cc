@@ -44,10 +44,7 @@ int RunSimulate(int argc, const char* const* argv) {
   if (!cl.positional().empty()) {
     throw std::invalid_argument("unexpected argument '" + cl.positional().front() + "'");
   }
-  const std::string model = cl.GetString("model", "6dof");
-  if (model != "3dof" && model != "6dof") {
-    throw std::invalid_argument("option --model: '" + model + "' is not 6dof or 3dof");
-  }
+  const std::string model = ReadModelName(cl);
   sim::FlightOptions options;
   const std::string integrator = cl.GetString("integrator", "rkl3");
   if (integrator == "rk4") {

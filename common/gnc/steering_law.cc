@@ -413,11 +413,6 @@ SolveOutcome<S> SolveCore(const SolveInputs<S>& in, const SteeringSolverOptions&
       return out;
     }
     z = std::move(it.next);
-    if (iteration == options.max_iterations) {
-      return Stop(
-          propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
-          options.max_iterations, z.r_f, z.v_f);
-    }
   }
   return Stop(
       propellant_limited ? SolveStatus::kInsufficientPropellant : SolveStatus::kNotConverged,
@@ -433,6 +428,21 @@ void SetParameters(const SolveOutcome<S>& r, const S& t, Parameters& p) {
   p.t_solve = t;
   p.t_go = r.t_go;
   p.valid = true;
+}
+
+// The solution of an outcome: its parameters if converged, else `previous` unchanged.
+template <typename Solution, typename S>
+Solution ToSolution(const SolveOutcome<S>& r, const S& t,
+                    const decltype(Solution::parameters)& previous) {
+  Solution solution;
+  solution.status = r.status;
+  solution.iterations = r.iterations;
+  if (r.status != SolveStatus::kConverged) {
+    solution.parameters = previous;
+  } else {
+    SetParameters(r, t, solution.parameters);
+  }
+  return solution;
 }
 
 }  // namespace
@@ -575,16 +585,9 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
       SolveCore(MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t,
                            mu, !burn_to_depletion),
                 options);
-  SteeringSolution solution;
-  solution.status = r.status;
-  solution.iterations = r.iterations;
+  SteeringSolution solution = ToSolution<SteeringSolution>(r, t, previous);
   solution.predicted_p_I = r.r_f;
   solution.predicted_v_I = r.v_f;
-  if (r.status != SolveStatus::kConverged) {
-    solution.parameters = previous;
-  } else {
-    SetParameters(r, t, solution.parameters);
-  }
   return solution;
 }
 
@@ -726,15 +729,7 @@ TangentSteeringSolution SolveSteeringTangent(
     r.k.a = d.k;
     r.t_go.a = d.t_go;
   }
-  TangentSteeringSolution solution;
-  solution.status = r.status;
-  solution.iterations = r.iterations;
-  if (r.status != SolveStatus::kConverged) {
-    solution.parameters = previous;
-  } else {
-    SetParameters(r, t, solution.parameters);
-  }
-  return solution;
+  return ToSolution<TangentSteeringSolution>(r, t, previous);
 }
 
 SteeringJet3 TangentThrustDirection(const TangentSteeringParameters& parameters,

@@ -187,11 +187,12 @@ struct TangentSteeringSolution {
   int iterations = 0;
 };
 
-//! SolveSteering in jets: the same iteration, every branch taken on the values, so the values
-//! are SolveSteering's to rounding and the derivatives those of the iteration as executed (the
-//! converged solve stops within its tolerances of the fixed point, so they are its implicit
-//! derivative to that accuracy). The performance's mass is a jet (thrust and flow constants).
-//! Throws as SolveSteering (checked on the values).
+//! SolveSteering in jets: the values are SolveSteering's (its double solve), the derivatives of
+//! a converged solve the implicit-function derivative at its fixed point (the state its last
+//! iteration started from; four iterations in jets), those of a solve that did not converge the
+//! derivatives of the iteration as executed (every branch taken on the values). The
+//! performance's mass is a jet (thrust and flow constants). Throws as SolveSteering (checked on
+//! the values).
 TangentSteeringSolution SolveSteeringTangent(
     const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
     const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,

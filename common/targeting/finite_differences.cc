@@ -161,9 +161,17 @@ FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor(int max_threads) {
   return [max_threads](int count, const std::function<void(int)>& task) {
     const int batch = max_threads > 0 ? max_threads : std::max(count, 1);
     for (int first = 0; first < count; first += batch) {
+      const int end = std::min(count, first + batch);
       std::vector<std::thread> pool;
-      for (int k = first + 1; k < std::min(count, first + batch); ++k) pool.emplace_back(task, k);
+      pool.reserve(static_cast<std::size_t>(end - first));
+      int started = first + 1;
+      try {
+        for (; started < end; ++started) pool.emplace_back(task, started);
+      } catch (const std::system_error&) {
+        // fewer threads: the tasks not started run on the calling thread below
+      }
       task(first);
+      for (int k = started; k < end; ++k) task(k);
       for (std::thread& t : pool) t.join();
     }
   };
@@ -230,17 +238,7 @@ FiniteDifferenceResult FiniteDifferenceJacobian(const Problem& problem, const Ei
   } else {
     // Workers 1..workers-1 on their own threads, worker 0 (and any that could not be started)
     // on the calling thread; which thread runs a worker does not change its columns.
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(workers));
-    int started = 1;
-    try {
-      for (; started < workers; ++started) pool.emplace_back(work, started);
-    } catch (const std::system_error&) {
-      // fewer threads: the remaining workers run below
-    }
-    work(0);
-    for (int k = started; k < workers; ++k) work(k);
-    for (std::thread& t : pool) t.join();
+    ThreadPerTaskExecutor()(workers, work);
   }
   for (int k = 0; k < workers; ++k) {
     if (ran[static_cast<std::size_t>(k)] == 0) work(k);  // an executor that skipped a task

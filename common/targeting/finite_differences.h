@@ -59,7 +59,8 @@ struct FiniteDifferenceOptions {
 
 //! An executor for FiniteDifferenceOptions::parallel_for (and the NAVE passes): the tasks in
 //! batches of at most max_threads (0: all at once), each batch's first on the calling thread and
-//! the others on std::threads started for it and joined before the next batch.
+//! the others on std::threads started for it and joined before the next batch (a task whose
+//! thread cannot be started runs on the calling thread). Does not throw for want of threads.
 FiniteDifferenceOptions::ParallelFor ThreadPerTaskExecutor(int max_threads = 0);
 
 //! Jacobian estimate.
