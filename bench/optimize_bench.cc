@@ -228,8 +228,8 @@ BENCHMARK(BM_Optimize6DofSevereCentral)
     ->UseRealTime();
 
 // The same optimisation (seed, options, tolerances) with the NAVE partials: every point by the
-// plain flight, the Jacobian by two variational passes only where SLSQP asks for one, central
-// differences at a point the passes do not cover (counted: fallbacks).
+// two variational passes, which give its value and keep its Jacobian for SLSQP's request at that
+// point (kept), central differences at a point the passes do not cover (counted: fallbacks).
 void BM_Optimize6DofSevereNave(benchmark::State& state) {
   const Setup& s = Shared();
   const Eigen::VectorXd& seed = SevereSeed();
@@ -254,6 +254,7 @@ void BM_Optimize6DofSevereNave(benchmark::State& state) {
   state.counters["iterations"] = summary.iterations;
   state.counters["evaluations"] = summary.evaluations;
   state.counters["jacobians"] = counters.gradients;
+  state.counters["kept"] = counters.kept;
   state.counters["passes"] = counters.passes;
   state.counters["fallbacks"] = counters.fallbacks;
   state.counters["margin_lb"] = summary.at_x.objective / 0.45359237;

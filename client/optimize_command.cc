@@ -131,6 +131,7 @@ int RunOptimize(int argc, const char* const* argv) {
     if (nave) {
       const auto c = nave->counters();
       j["nave_jacobians"] = c.gradients;
+      j["nave_jacobians_kept"] = c.kept;
       j["nave_passes"] = c.passes;
       j["nave_fallbacks"] = c.fallbacks;
       j["nave_fallback_trajectories"] = c.fallback_evaluations;
@@ -147,16 +148,17 @@ int RunOptimize(int argc, const char* const* argv) {
                 model_name.c_str(), nave ? "NAVE partials" : (gradients + " differences").c_str());
     std::printf("%s: %s\n", termination.c_str(), summary.termination_message.c_str());
     std::printf(
-        "%d iterations, %d trajectories, %.1f s; constraint Jacobian condition %.3g -> "
+        "%d iterations, %d %s, %.1f s; constraint Jacobian condition %.3g -> "
         "%.3g with the scaling\n\n",
-        summary.iterations, summary.evaluations, summary.wall_s, summary.condition_before,
-        summary.condition_after);
+        summary.iterations, summary.evaluations,
+        nave ? "evaluations (values and Jacobians)" : "trajectories", summary.wall_s,
+        summary.condition_before, summary.condition_after);
     if (nave) {
       const auto c = nave->counters();
       std::printf(
-          "NAVE: %d Jacobians from %d variational passes; %d points by central differences "
-          "(%d trajectories)\n\n",
-          c.gradients, c.passes, c.fallbacks, c.fallback_evaluations);
+          "NAVE: %d Jacobians (%d kept from the passes of the point's value) from %d "
+          "variational passes; %d points by central differences (%d trajectories)\n\n",
+          c.gradients, c.kept, c.passes, c.fallbacks, c.fallback_evaluations);
     }
     std::printf("%-26s %14s %14s %14s %14s  %s\n", "control", "seed", "value", "lower", "upper",
                 "unit");

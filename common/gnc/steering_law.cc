@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/math/jet.h"
+#include "common/math/lu_solve_fixed.h"
 #include "common/util/messages.h"
 
 namespace titan::gnc {
@@ -673,7 +674,7 @@ bool FixedPointDerivative(const SolveInputs<SteeringJet>& in,
   Eigen::Matrix<double, n, w> F_x;
   for (int i = 0; i < n; ++i) F_x.row(i) = StateEntry(it.next, i).v.transpose();
   const Eigen::Matrix<double, n, w> dz =
-      (Eigen::Matrix<double, n, n>::Identity() - F_z).partialPivLu().solve(F_x);
+      math::PartialPivLuSolveFixed<n, w>(Eigen::Matrix<double, n, n>::Identity() - F_z, F_x);
   IterationState<SteeringJet> z = ConstantState(fixed_point);
   for (int i = 0; i < n; ++i) StateEntry(z, i).v = dz.row(i).transpose();
   it = Iterate(in, z, options);

@@ -15,6 +15,7 @@
 #include "common/environment/gravity.h"
 #include "common/math/llt_solve3.h"
 #include "common/math/lu_solve3.h"
+#include "common/math/lu_solve_fixed.h"
 #include "common/math/quaternion.h"
 #include "common/sim/ascent_modes.h"
 #include "common/sim/engine_set.h"
@@ -566,11 +567,12 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     lateral_of(1, 2) = -1.0 / m.a;
     lateral_of(2, 1) = 1.0 / m.a;
     const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
-                              Kw0.asDiagonal() * I0.llt().solve(thd.d_moment_dc) +
+                              Kw0.asDiagonal() * math::LltSolve3(I0.llt(), thd.d_moment_dc) +
                               Kn0.asDiagonal() * lateral_of * thd.d_force_dc;
     Eigen::Matrix<double, 3, kTangentWidth> dr;
     for (int i = 0; i < 3; ++i) dr.row(i) = residual[i].v.transpose();
-    const Eigen::Matrix<double, 3, kTangentWidth> dc = -J.partialPivLu().solve(dr);
+    const Eigen::Matrix<double, 3, kTangentWidth> dc =
+        -math::PartialPivLuSolveFixed<3, kTangentWidth>(J, dr);
     TangentVector3 c;
     for (int i = 0; i < 3; ++i) c[i] = TangentScalar(control[i], dc.row(i).transpose());
 

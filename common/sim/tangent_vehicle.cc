@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/gnc/autopilot.h"
+#include "common/math/llt_solve3.h"
 
 namespace titan::sim {
 
@@ -47,7 +48,7 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
   using vehicle::MassPropertyColumn;
   const vehicle::PayloadCorrection& payload = model.payload_correction();
   // Checks and the clamp as the double model.
-  (void)model.Evaluate(mass.a);
+  model.CheckMass(mass.a);
   const TangentScalar table_mass = mass - payload.delta_mass;
   const bool clamped = table_mass.a < model.mass_min() || table_mass.a > model.mass_max();
   const double m_eval = std::clamp(table_mass.a, model.mass_min(), model.mass_max());
@@ -198,7 +199,7 @@ TangentVector3 TangentSolveSpd(const TangentMatrix3& A, const TangentVector3& b)
     for (int j = 0; j < 3; ++j) r -= A(i, j).v * x0[j];
     rhs.row(i) = r.transpose();
   }
-  const Eigen::Matrix<double, 3, kTangentWidth> dx = llt.solve(rhs);
+  const Eigen::Matrix<double, 3, kTangentWidth> dx = math::LltSolve3<kTangentWidth>(llt, rhs);
   TangentVector3 x;
   for (int i = 0; i < 3; ++i) x[i] = TangentScalar(x0[i], dx.row(i).transpose());
   return x;

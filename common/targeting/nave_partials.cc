@@ -224,6 +224,7 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   const sim::FlightResult& flight = results.front().flight;
   out.constraints = ConstraintValues(spec, problem.mission(), flight);
   out.objective = flight.margin;
+  out.message = flight.message;
   // A flight that missed its cutoff (starved, no guidance solution) has a margin with the
   // shortfall term and an end state that is not the POI: its POI rows and objective are left
   // out.

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "common/targeting/finite_differences.h"
@@ -28,6 +29,7 @@ struct NavePartials {
   std::vector<bool> control_covered;     //!< per control
   std::vector<bool> constraint_covered;  //!< per constraint
   int passes = 0;                        //!< flights with a variational pass
+  std::string message;                   //!< the flight's message (FlightResult::message)
 };
 
 //! Options of ComputeNavePartials.

@@ -36,48 +36,102 @@ NaveProblem::Options NaveOptionsFrom(const FiniteDifferenceOptions& gradients) {
 NaveProblem::Counters NaveProblem::counters() const {
   Counters c;
   c.gradients = gradients_.load();
+  c.kept = kept_served_.load();
   c.passes = passes_.load();
   c.fallbacks = fallbacks_.load();
   c.fallback_evaluations = fallback_evaluations_.load();
   return c;
 }
 
-bool NaveProblem::EvaluateWithGradients(const Eigen::VectorXd& x, Evaluation* value,
-                                        Eigen::VectorXd* d_objective,
-                                        Eigen::MatrixXd* d_constraints) const {
-  ++gradients_;
-  bool covered = false;
+namespace {
+// Points kept: SLSQP asks for a point's derivatives right after its value.
+constexpr std::size_t kKeptPoints = 2;
+}  // namespace
+
+bool NaveProblem::Passes(const Eigen::VectorXd& x, Kept* out) const {
+  out->x = x;
+  out->covered = false;
   NavePartials p;
   try {
     p = ComputeNavePartials(inner_, x, options_.parallel_for);
     passes_ += p.passes;
-    covered = p.objective_covered;
+    bool covered = p.objective_covered;
     for (bool c : p.constraint_covered) covered = covered && c;
     for (bool c : p.control_covered) covered = covered && c;
+    if (!covered) return false;
   } catch (const std::exception&) {
     // The pass could not follow this flight (it ended before stage 0 did, or a guidance solve
     // of the jets failed): the plain evaluation and, if it is usable, finite differences.
-    covered = false;
+    return false;
   }
-  if (covered) {
-    // A fixed control (lower == upper) has a zero column, as in the finite differences.
-    for (Eigen::Index j = 0; j < p.jacobian.cols(); ++j) {
-      const ControlInfo& c = controls()[static_cast<std::size_t>(j)];
-      if (c.lower == c.upper) {
-        p.jacobian.col(j).setZero();
-        p.jacobian_objective[j] = 0.0;
+  // A fixed control (lower == upper) has a zero column, as in the finite differences.
+  for (Eigen::Index j = 0; j < p.jacobian.cols(); ++j) {
+    const ControlInfo& c = controls()[static_cast<std::size_t>(j)];
+    if (c.lower == c.upper) {
+      p.jacobian.col(j).setZero();
+      p.jacobian_objective[j] = 0.0;
+    }
+  }
+  out->covered = true;
+  out->value = Evaluation{};
+  out->value.objective = p.objective;
+  out->value.message = std::move(p.message);
+  out->value.constraints = std::move(p.constraints);
+  out->d_objective = std::move(p.jacobian_objective);
+  out->d_constraints = std::move(p.jacobian);
+  return true;
+}
+
+Evaluation NaveProblem::Evaluate(const Eigen::VectorXd& x) const {
+  if (!options_.passes_with_values) return inner_.Evaluate(x);
+  Kept k;
+  Passes(x, &k);
+  if (!k.covered) {
+    k.value = inner_.Evaluate(x);
+    ++fallback_evaluations_;
+  }
+  Evaluation value = k.value;
+  std::lock_guard<std::mutex> lock(kept_mutex_);
+  kept_.push_back(std::move(k));
+  if (kept_.size() > kKeptPoints) kept_.pop_front();
+  return value;
+}
+
+bool NaveProblem::EvaluateWithGradients(const Eigen::VectorXd& x, Evaluation* value,
+                                        Eigen::VectorXd* d_objective,
+                                        Eigen::MatrixXd* d_constraints) const {
+  ++gradients_;
+  Kept k;
+  bool have = false;
+  {
+    std::lock_guard<std::mutex> lock(kept_mutex_);
+    for (auto it = kept_.begin(); it != kept_.end(); ++it) {
+      if (it->x.size() == x.size() && it->x == x) {
+        k = std::move(*it);
+        kept_.erase(it);
+        have = true;
+        break;
       }
     }
-    *value = Evaluation{};
-    value->objective = p.objective;
-    value->constraints = std::move(p.constraints);
-    *d_objective = std::move(p.jacobian_objective);
-    *d_constraints = std::move(p.jacobian);
+  }
+  if (have) {
+    ++kept_served_;
+  } else {
+    Passes(x, &k);
+  }
+  if (k.covered) {
+    *value = std::move(k.value);
+    *d_objective = std::move(k.d_objective);
+    *d_constraints = std::move(k.d_constraints);
     return true;
   }
   ++fallbacks_;
-  *value = inner_.Evaluate(x);
-  ++fallback_evaluations_;
+  if (have) {
+    *value = std::move(k.value);  // the plain evaluation of the point's Evaluate
+  } else {
+    *value = inner_.Evaluate(x);
+    ++fallback_evaluations_;
+  }
   const auto n = static_cast<Eigen::Index>(controls().size());
   const auto m = static_cast<Eigen::Index>(constraints().size());
   std::string why;

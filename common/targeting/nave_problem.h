@@ -9,9 +9,19 @@
 // differences (`fallback`), and the point is counted in NaveProblem::Counters::fallbacks. A
 // flight the variational pass cannot follow (it ends before stage 0 does) is evaluated by the
 // plain trajectory problem, whose evaluation then says why it failed.
+//
+// The passes fly the plain flight themselves (their double flight is the same flight, bit for
+// bit), so with `passes_with_values` (the default) a new point's Evaluate runs the passes and
+// returns their value, and keeps the derivatives for the EvaluateWithGradients call at that
+// point that follows (NLopt's SLSQP asks for a point's value first, then at the same point for
+// its derivatives): a point costs the passes only, not a plain flight more. The differences
+// of a point the passes do not cover are computed only when its derivatives are asked for.
+// Without it Evaluate is the plain flight and the passes run only in EvaluateWithGradients.
 
 #include <Eigen/Dense>
 #include <atomic>
+#include <deque>
+#include <mutex>
 #include <vector>
 
 #include "common/targeting/finite_differences.h"
@@ -28,11 +38,15 @@ class NaveProblem final : public Problem {
     FiniteDifferenceOptions::ParallelFor parallel_for;
     //! The differences of a point NAVE does not cover (see the file comment).
     FiniteDifferenceOptions fallback;
+    //! Evaluate runs the passes and keeps the derivatives for the point (see the file comment);
+    //! false: Evaluate is the plain flight.
+    bool passes_with_values = true;
   };
 
   //! What the derivatives cost so far (thread-safe counts).
   struct Counters {
     int gradients = 0;             //!< EvaluateWithGradients calls
+    int kept = 0;                  //!< of which served from the passes of the point's Evaluate
     int passes = 0;                //!< variational passes flown
     int fallbacks = 0;             //!< points whose Jacobian came from finite differences
     int fallback_evaluations = 0;  //!< trajectories of those differences (and their values)
@@ -44,8 +58,10 @@ class NaveProblem final : public Problem {
 
   const std::vector<ControlInfo>& controls() const override { return inner_.controls(); }
   const std::vector<ConstraintInfo>& constraints() const override { return inner_.constraints(); }
-  //! The plain trajectory's evaluation (TrajectoryProblem::Evaluate).
-  Evaluation Evaluate(const Eigen::VectorXd& x) const override { return inner_.Evaluate(x); }
+  //! With passes_with_values the passes' value (the plain flight's, bit for bit), or the plain
+  //! trajectory's evaluation where the passes do not cover the point; without it the plain
+  //! trajectory's evaluation (TrajectoryProblem::Evaluate).
+  Evaluation Evaluate(const Eigen::VectorXd& x) const override;
   bool HasGradients() const override { return true; }
   //! Value and derivatives at x from the variational pass (see the file comment). Always
   //! returns true; a point that cannot be evaluated is value->ok = false with the reason.
@@ -56,9 +72,23 @@ class NaveProblem final : public Problem {
   Counters counters() const;
 
  private:
+  // The passes' outcome at one point: value and derivatives if covered.
+  struct Kept {
+    Eigen::VectorXd x;
+    bool covered = false;
+    Evaluation value;
+    Eigen::VectorXd d_objective;
+    Eigen::MatrixXd d_constraints;
+  };
+  // Runs the passes at x: true with value and derivatives if they cover the point.
+  bool Passes(const Eigen::VectorXd& x, Kept* out) const;
+
   const TrajectoryProblem& inner_;
   Options options_;
+  mutable std::mutex kept_mutex_;
+  mutable std::deque<Kept> kept_;  // the latest points' outcomes, newest last
   mutable std::atomic<int> gradients_{0};
+  mutable std::atomic<int> kept_served_{0};
   mutable std::atomic<int> passes_{0};
   mutable std::atomic<int> fallbacks_{0};
   mutable std::atomic<int> fallback_evaluations_{0};

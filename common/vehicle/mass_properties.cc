@@ -69,7 +69,7 @@ MassPropertiesModel::MassPropertiesModel(std::string name, std::vector<math::Pol
   }
 }
 
-MassProperties MassPropertiesModel::Evaluate(double mass) const {
+void MassPropertiesModel::CheckMass(double mass) const {
   if (!std::isfinite(mass)) {
     throw std::invalid_argument("mass properties '" + name_ + "': mass is not finite");
   }
@@ -79,6 +79,11 @@ MassProperties MassPropertiesModel::Evaluate(double mass) const {
         "mass properties '" + name_ + "': mass " + util::Json::FormatNumber(mass) + " kg leaves " +
         util::Json::FormatNumber(table_mass) + " kg for the table part, which must be positive");
   }
+}
+
+MassProperties MassPropertiesModel::Evaluate(double mass) const {
+  CheckMass(mass);
+  const double table_mass = mass - payload_.delta_mass;
   const bool clamped = table_mass < mass_min_ || table_mass > mass_max_;
   const double m_eval = std::clamp(table_mass, mass_min_, mass_max_);
   // Polynomial::Evaluate of every fit at m_eval, term for term, in one loop over the columns.

@@ -73,6 +73,9 @@ class MassPropertiesModel {
   //! its exact derivatives. Throws std::invalid_argument if mass is not finite or the table
   //! part would be at or below zero mass.
   MassProperties Evaluate(double mass) const;
+  //! Evaluate's checks of mass alone (it throws as Evaluate does), for callers that form the
+  //! properties themselves.
+  void CheckMass(double mass) const;
 
   const std::string& name() const { return name_; }
   //! Fit of column k (MassPropertyColumn) against the table mass [kg].

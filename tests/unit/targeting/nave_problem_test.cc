@@ -60,6 +60,55 @@ TEST(NaveProblem, GivesThePlainValueAndTheNavePartials) {
   EXPECT_EQ(c.fallback_evaluations, 0);
 }
 
+// With passes_with_values (the default) a point's Evaluate runs the passes: its value is the
+// plain flight's bit for bit, and the derivatives asked for next at that point are those passes'
+// (no pass more); another point's derivatives run their own passes. Without it Evaluate flies
+// no pass.
+TEST(NaveProblem, KeepsThePassesOfAPointsValueForItsDerivatives) {
+  const auto wind = Wind("calm");
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, &wind, FlightModel::k3Dof);
+  const Eigen::VectorXd x = problem.Seed();
+  const NaveProblem nave(problem, CentralFallback());
+  const Evaluation plain = problem.Evaluate(x);
+  const Evaluation value = nave.Evaluate(x);
+  ASSERT_TRUE(value.ok) << value.message;
+  EXPECT_EQ(value.objective, plain.objective);
+  EXPECT_EQ(value.constraints, plain.constraints);
+  EXPECT_EQ(value.message, plain.message);
+  EXPECT_EQ(nave.counters().passes, 2);
+
+  Evaluation with;
+  Eigen::VectorXd d_objective;
+  Eigen::MatrixXd d_constraints;
+  ASSERT_TRUE(nave.EvaluateWithGradients(x, &with, &d_objective, &d_constraints));
+  const NavePartials partials = ComputeNavePartials(problem, x);
+  EXPECT_EQ(d_constraints, partials.jacobian);
+  EXPECT_EQ(d_objective, partials.jacobian_objective);
+  EXPECT_EQ(with.objective, plain.objective);
+  NaveProblem::Counters c = nave.counters();
+  EXPECT_EQ(c.gradients, 1);
+  EXPECT_EQ(c.kept, 1);
+  EXPECT_EQ(c.passes, 2);
+
+  // Kept once: the same point's derivatives again, or another point's, run passes.
+  Eigen::VectorXd y = x;
+  y[1] += 0.01 * spec.controls[1].scale;
+  ASSERT_TRUE(nave.EvaluateWithGradients(x, &with, &d_objective, &d_constraints));
+  ASSERT_TRUE(nave.EvaluateWithGradients(y, &with, &d_objective, &d_constraints));
+  c = nave.counters();
+  EXPECT_EQ(c.gradients, 3);
+  EXPECT_EQ(c.kept, 1);
+  EXPECT_EQ(c.passes, 6);
+  EXPECT_NE(with.objective, plain.objective);
+
+  NaveProblem::Options o = CentralFallback();
+  o.passes_with_values = false;
+  const NaveProblem plain_values(problem, o);
+  EXPECT_EQ(plain_values.Evaluate(x).objective, plain.objective);
+  EXPECT_EQ(plain_values.counters().passes, 0);
+}
+
 TEST(NaveProblem, RejectsTheClassicalThreeDofForm) {
   const TargetingSpec spec = LoadTargetingSpec(Titan4(), TargetingForm::kClassical);
   const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k3Dof);
