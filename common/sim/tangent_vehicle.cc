@@ -27,18 +27,32 @@ PolynomialCurve Curve(const math::Polynomial& poly, double x) {
   return {p, dp * du_dx, d2p * du_dx * du_dx};
 }
 
-TangentMatrix3 ParallelAxis(const TangentVector3& d) {
-  TangentMatrix3 m = -(d * d.transpose());
-  const TangentScalar n = d.squaredNorm();
+template <class S>
+Eigen::Matrix<S, 3, 3> ParallelAxis(const Eigen::Matrix<S, 3, 1>& d) {
+  Eigen::Matrix<S, 3, 3> m = -(d * d.transpose());
+  const S n = d.squaredNorm();
   for (int i = 0; i < 3; ++i) m(i, i) += n;
   return m;
 }
 
-TangentMatrix3 ParallelAxisDerivative(const TangentVector3& d, const TangentVector3& dd) {
-  TangentMatrix3 m = -(dd * d.transpose()) - d * dd.transpose();
-  const TangentScalar n = 2.0 * d.dot(dd);
+template <class S>
+Eigen::Matrix<S, 3, 3> ParallelAxisDerivative(const Eigen::Matrix<S, 3, 1>& d,
+                                              const Eigen::Matrix<S, 3, 1>& dd) {
+  Eigen::Matrix<S, 3, 3> m = -(dd * d.transpose()) - d * dd.transpose();
+  const S n = 2.0 * d.dot(dd);
   for (int i = 0; i < 3; ++i) m(i, i) += n;
   return m;
+}
+
+// The mass properties as functions of the mass alone: in a jet of one direction, d/dm (the
+// variational pass scales it by the mass's own jet, the chain rule of a function of one
+// variable, instead of carrying every direction through the combination).
+using MassJet = math::Jet<1>;
+using MassJet3 = Eigen::Matrix<MassJet, 3, 1>;
+using MassJetMatrix3 = Eigen::Matrix<MassJet, 3, 3>;
+
+TangentScalar Scaled(const MassJet& f, const TangentScalar& mass) {
+  return TangentScalar(f.a, f.v[0] * mass.v);
 }
 
 }  // namespace
@@ -49,19 +63,20 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
   const vehicle::PayloadCorrection& payload = model.payload_correction();
   // Checks and the clamp as the double model.
   model.CheckMass(mass.a);
-  const TangentScalar table_mass = mass - payload.delta_mass;
+  const MassJet m(mass.a, MassJet::Vector::Ones());
+  const MassJet table_mass = m - payload.delta_mass;
   const bool clamped = table_mass.a < model.mass_min() || table_mass.a > model.mass_max();
   const double m_eval = std::clamp(table_mass.a, model.mass_min(), model.mass_max());
-  std::array<TangentScalar, vehicle::kMassPropertyColumnCount> v, d;
+  std::array<MassJet, vehicle::kMassPropertyColumnCount> v, d;
   for (int k = 0; k < vehicle::kMassPropertyColumnCount; ++k) {
     const PolynomialCurve e = Curve(model.fit(k), m_eval);
     const auto uk = static_cast<std::size_t>(k);
     if (clamped) {
-      v[uk] = TangentScalar(e.value);
-      d[uk] = TangentScalar(0.0);
+      v[uk] = MassJet(e.value);
+      d[uk] = MassJet(0.0);
     } else {
-      v[uk] = TangentScalar(e.value, e.slope * table_mass.v);
-      d[uk] = TangentScalar(e.slope, e.curvature * table_mass.v);
+      v[uk] = MassJet(e.value, e.slope * table_mass.v);
+      d[uk] = MassJet(e.slope, e.curvature * table_mass.v);
     }
   }
   using vehicle::kIxx;
@@ -73,38 +88,44 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
   using vehicle::kXcg;
   using vehicle::kYcg;
   using vehicle::kZcg;
-  const TangentVector3 c_t(v[kXcg], v[kYcg], v[kZcg]);
-  const TangentVector3 dc_t(d[kXcg], d[kYcg], d[kZcg]);
-  TangentMatrix3 i_t, di_t;
+  const MassJet3 c_t(v[kXcg], v[kYcg], v[kZcg]);
+  const MassJet3 dc_t(d[kXcg], d[kYcg], d[kZcg]);
+  MassJetMatrix3 i_t, di_t;
   i_t << v[kIxx], v[kIxy], v[kIxz], v[kIxy], v[kIyy], v[kIyz], v[kIxz], v[kIyz], v[kIzz];
   di_t << d[kIxx], d[kIxy], d[kIxz], d[kIxy], d[kIyy], d[kIyz], d[kIxz], d[kIyz], d[kIzz];
-  TangentMassProperties out;
+  MassJet3 cg = c_t;
+  MassJetMatrix3 inertia = i_t;
+  MassJetMatrix3 d_inertia = di_t;
   const double dm = payload.delta_mass;
-  if (dm == 0.0) {
-    out.cg_B = c_t;
-    out.inertia_B = i_t;
-    out.d_inertia_d_mass = di_t;
-    return out;
+  if (dm != 0.0) {
+    const MassJet3 r_p = payload.cg_B.cast<MassJet>();
+    const MassJet3 c = (table_mass * c_t + dm * r_p) / m;
+    const MassJet3 dc = (c_t + table_mass * dc_t - c) / m;
+    const MassJet3 d1 = c_t - c;
+    const MassJet3 d2 = r_p - c;
+    const Eigen::Vector3d k2 = payload.radii_of_gyration.cwiseProduct(payload.radii_of_gyration);
+    MassJetMatrix3 own = MassJetMatrix3::Constant(MassJet(0.0));
+    for (int i = 0; i < 3; ++i) own(i, i) = MassJet(dm * k2[i]);
+    cg = c;
+    inertia = i_t + table_mass * ParallelAxis(d1) + own + dm * ParallelAxis(d2);
+    d_inertia = di_t + ParallelAxis(d1) +
+                table_mass * ParallelAxisDerivative(d1, MassJet3(dc_t - dc)) +
+                dm * ParallelAxisDerivative(d2, MassJet3(-dc));
   }
-  const TangentVector3 r_p = TangentConstant(payload.cg_B);
-  const TangentVector3 c = (table_mass * c_t + dm * r_p) / mass;
-  const TangentVector3 dc = (c_t + table_mass * dc_t - c) / mass;
-  const TangentVector3 d1 = c_t - c;
-  const TangentVector3 d2 = r_p - c;
-  const Eigen::Vector3d k2 = payload.radii_of_gyration.cwiseProduct(payload.radii_of_gyration);
-  TangentMatrix3 own = TangentMatrix3::Constant(TangentScalar(0.0));
-  for (int i = 0; i < 3; ++i) own(i, i) = TangentScalar(dm * k2[i]);
-  out.cg_B = c;
-  out.inertia_B = i_t + table_mass * ParallelAxis(d1) + own + dm * ParallelAxis(d2);
-  out.d_inertia_d_mass = di_t + ParallelAxis(d1) +
-                         table_mass * ParallelAxisDerivative(d1, dc_t - dc) +
-                         dm * ParallelAxisDerivative(d2, -dc);
+  TangentMassProperties out;
+  for (int i = 0; i < 3; ++i) {
+    out.cg_B[i] = Scaled(cg[i], mass);
+    for (int j = 0; j < 3; ++j) {
+      out.inertia_B(i, j) = Scaled(inertia(i, j), mass);
+      out.d_inertia_d_mass(i, j) = Scaled(d_inertia(i, j), mass);
+    }
+  }
   return out;
 }
 
 TangentAeroLoads TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
                                     const TangentAirData& air, const TangentVector3& cg_B) {
-  const auto c = model.Evaluate(air.mach.a, air.alpha.a, air.beta.a);
+  const auto c = model.EvaluateLoads(air.mach.a, air.alpha.a, air.beta.a);
   const auto lift = [&](const vehicle::AeroValue& v) {
     return TangentScalar(v.value,
                          v.d_mach * air.mach.v + v.d_alpha * air.alpha.v + v.d_beta * air.beta.v);

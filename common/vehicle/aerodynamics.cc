@@ -85,6 +85,17 @@ AeroCoefficients AerodynamicsModel::EvaluateForces(double mach, double alpha, do
   return c;
 }
 
+AeroCoefficients AerodynamicsModel::EvaluateLoads(double mach, double alpha, double beta) const {
+  AeroCoefficients c;
+  c.axial = tables_[kAxialForce].Evaluate(mach, alpha, beta);
+  c.side = tables_[kSideForce].Evaluate(mach, alpha, beta);
+  c.normal = tables_[kNormalForce].Evaluate(mach, alpha, beta);
+  c.roll = tables_[kRollMoment].Evaluate(mach, alpha, beta);
+  c.pitch = tables_[kPitchMoment].Evaluate(mach, alpha, beta);
+  c.yaw = tables_[kYawMoment].Evaluate(mach, alpha, beta);
+  return c;
+}
+
 AeroCoefficients AerodynamicsModel::Values(int count, double mach, double alpha,
                                            double beta) const {
   std::array<AeroLocation, kAeroCoefficientCount> location;  // filled where located

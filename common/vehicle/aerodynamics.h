@@ -82,6 +82,9 @@ class AerodynamicsModel {
   //! Only the force coefficients (axial, side, normal; the others left zero), for the 3-DOF
   //! flight, which has no use for the moments.
   AeroCoefficients EvaluateForces(double mach, double alpha, double beta) const;
+  //! The force and moment coefficients with their partials (the centres of pressure left
+  //! zero), bit for bit those of Evaluate: what Loads reads.
+  AeroCoefficients EvaluateLoads(double mach, double alpha, double beta) const;
   //! The values alone (partials zero) of the force coefficients (axial, side, normal; the
   //! others zero), bit for bit those of EvaluateForces: for the 3-DOF flight, which reads no
   //! partial. Tables on the same grid share the location of the query.

@@ -209,6 +209,7 @@ TEST(AerodynamicsModel, ValuePathsEqualTheFullEvaluationExactly) {
         const AeroCoefficients full = model.Evaluate(mach, a, b);
         const AeroCoefficients loads = model.LoadValues(mach, a, b);
         const AeroCoefficients forces = model.ForceValues(mach, a, b);
+        const AeroCoefficients with_partials = model.EvaluateLoads(mach, a, b);
         for (int id = 0; id < kAeroCoefficientCount; ++id) {
           const std::string where = std::string(AeroCoefficientName(id)) + " at " +
                                     std::to_string(mach) + ", " + std::to_string(alpha) + ", " +
@@ -217,6 +218,12 @@ TEST(AerodynamicsModel, ValuePathsEqualTheFullEvaluationExactly) {
           EXPECT_EQ(loads[id].value, id < kCpNormal ? want : 0.0) << where;
           EXPECT_EQ(forces[id].value, id < kRollMoment ? want : 0.0) << where;
           EXPECT_EQ(model.table(id).Value(mach, a, b), want) << where;
+          // EvaluateLoads: the force and moment coefficients with their partials, bit for bit.
+          const bool read = id < kCpNormal;
+          EXPECT_EQ(with_partials[id].value, read ? want : 0.0) << where;
+          EXPECT_EQ(with_partials[id].d_mach, read ? full[id].d_mach : 0.0) << where;
+          EXPECT_EQ(with_partials[id].d_alpha, read ? full[id].d_alpha : 0.0) << where;
+          EXPECT_EQ(with_partials[id].d_beta, read ? full[id].d_beta : 0.0) << where;
           EXPECT_EQ(loads[id].d_mach, 0.0) << where;
           EXPECT_EQ(loads[id].d_alpha, 0.0) << where;
           EXPECT_EQ(loads[id].d_beta, 0.0) << where;
