@@ -255,9 +255,12 @@ struct IterationOutcome {
   bool converged = false;           // every change and miss within the tolerances
 };
 
+// One iteration of the solve from z. parameters_only: stop once the law's parameters (lambda,
+// lambda_dot, k, t_go) are formed, before the exact thrust integrals and the predicted cutoff
+// state that only the next iterate needs (out.next is then not the next iterate).
 template <typename S>
 IterationOutcome<S> Iterate(const SolveInputs<S>& in, const IterationState<S>& z,
-                            const SteeringSolverOptions& options) {
+                            const SteeringSolverOptions& options, bool parameters_only = false) {
   using std::expm1;
   using std::sqrt;
   const GaussLegendreRule& rule = kGaussLegendreRule;
@@ -333,6 +336,13 @@ IterationOutcome<S> Iterate(const SolveInputs<S>& in, const IterationState<S>& z
   const S denominator = ti.q - ti.s * k;
   const Vec3<S> lambda_dot = (r_go - ti.s * lambda) / denominator;
   if (!Finite3(lambda_dot)) return stop(SolveStatus::kNoSolution);
+  if (parameters_only) {
+    out.lambda = lambda;
+    out.lambda_dot = lambda_dot;
+    out.k = k;
+    out.t_go = t_go;
+    return out;
+  }
 
   // Exact contribution of the normalised law; the bias corrects the linearised one.
   Vec3<S> v_thrust;
@@ -677,15 +687,17 @@ bool FixedPointDerivative(const SolveInputs<SteeringJet>& in,
       math::PartialPivLuSolveFixed<n, w>(Eigen::Matrix<double, n, n>::Identity() - F_z, F_x);
   IterationState<SteeringJet> z = ConstantState(fixed_point);
   for (int i = 0; i < n; ++i) StateEntry(z, i).v = dz.row(i).transpose();
-  it = Iterate(in, z, options);
+  // The law's parameters from (z*, dz); the predicted cutoff state is z* itself (a fixed point
+  // of the iteration), with the derivatives dz.
+  it = Iterate(in, z, options, /*parameters_only=*/true);
   if (it.status != SolveStatus::kConverged) return false;
   out->status = SolveStatus::kConverged;
   out->lambda = it.lambda;
   out->lambda_dot = it.lambda_dot;
   out->k = it.k;
   out->t_go = it.t_go;
-  out->r_f = it.next.r_f;
-  out->v_f = it.next.v_f;
+  out->r_f = z.r_f;
+  out->v_f = z.v_f;
   return true;
 }
 
@@ -729,6 +741,10 @@ TangentSteeringSolution SolveSteeringTangent(
     }
     r.k.a = d.k;
     r.t_go.a = d.t_go;
+    for (int i = 0; i < 3; ++i) {
+      r.r_f[i].a = d.r_f[i];
+      r.v_f[i].a = d.v_f[i];
+    }
   }
   return ToSolution<TangentSteeringSolution>(r, t, previous);
 }
