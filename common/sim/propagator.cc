@@ -289,6 +289,7 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
   // The listener's view of the step just accepted (from t_start over h; x_start_ to x_).
   const auto tell = [&](double h, StepEnd end, int scheduled_index, int event_index) {
     StepRecord step;
+    step.stage_derivatives = end == StepEnd::kEvent ? nullptr : &workspace_.k;
     step.t = t_start;
     step.h = h;
     step.x_start = &x_start_;

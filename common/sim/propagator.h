@@ -87,6 +87,9 @@ struct StepRecord {
   StepEnd end = StepEnd::kFree;
   int scheduled_index = -1;  //!< kTarget: index into scheduled_times, -1 for the stop time
   int event_index = -1;      //!< kEvent: index into events of the located (primary) event
+  //! The step's stage derivatives k_i (kFree and kTarget: those the step was taken with); null
+  //! for kEvent (the located step's stages are not kept).
+  const std::vector<Eigen::VectorXd>* stage_derivatives = nullptr;
 };
 
 //! Sees every accepted step (before the StepObserver): what a variational pass needs to follow

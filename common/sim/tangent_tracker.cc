@@ -29,7 +29,8 @@ void TangentTracker::BeginPropagation(const StopConditions& stop,
 }
 
 TangentVector TangentTracker::Step(const TangentScalar& t, const TangentScalar& h,
-                                   const TangentVector& x) const {
+                                   const TangentVector& x,
+                                   const std::vector<Eigen::VectorXd>* stage_values) const {
   const int s = tableau_.stages;
   const Eigen::Index n = x.size();
   k_.resize(static_cast<std::size_t>(s));
@@ -45,6 +46,10 @@ TangentVector TangentTracker::Step(const TangentScalar& t, const TangentScalar& 
     TangentVector& k = k_[static_cast<std::size_t>(i)];
     k.resize(n);
     system_.TangentDerivatives(t + tableau_.c(i) * h, stage, k);
+    if (stage_values != nullptr) {
+      const Eigen::VectorXd& values = (*stage_values)[static_cast<std::size_t>(i)];
+      for (Eigen::Index r = 0; r < n; ++r) k[r].a = values[r];
+    }
   }
   TangentVector next = x;
   for (int i = 0; i < s; ++i) {
@@ -92,14 +97,14 @@ void TangentTracker::OnStep(const StopConditions& stop, const StepRecord& step) 
   switch (step.end) {
     case StepEnd::kFree: {
       const TangentScalar h(step.h);
-      x_ = Step(t_, h, x_);
+      x_ = Step(t_, h, x_, step.stage_derivatives);
       t_ = t_ + h;
       break;
     }
     case StepEnd::kTarget: {
       const TangentScalar target = TargetTime(stop, step.scheduled_index);
       const TangentScalar h = target - t_;
-      x_ = Step(t_, TangentScalar(step.h, h.v), x_);
+      x_ = Step(t_, TangentScalar(step.h, h.v), x_, step.stage_derivatives);
       t_ = target;
       break;
     }

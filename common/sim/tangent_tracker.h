@@ -50,8 +50,11 @@ class TangentTracker final : public SequenceListener {
   void OnEventFired(std::string_view name, double t, const Eigen::VectorXd& x) override;
   void OnBreakTimeReached(double t, const Eigen::VectorXd& x) override;
 
-  //! One Runge-Kutta step in jets from (t, x) with a step-length jet h.
-  TangentVector Step(const TangentScalar& t, const TangentScalar& h, const TangentVector& x) const;
+  //! One Runge-Kutta step in jets from (t, x) with a step-length jet h. stage_values (if not
+  //! null): the double step's stage derivatives, which replace the values of the jets' own (so
+  //! that the stage states are the double step's bit for bit, not within rounding of them).
+  TangentVector Step(const TangentScalar& t, const TangentScalar& h, const TangentVector& x,
+                     const std::vector<Eigen::VectorXd>* stage_values = nullptr) const;
 
  private:
   TangentScalar TargetTime(const StopConditions& stop, int scheduled_index) const;
