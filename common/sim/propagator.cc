@@ -184,7 +184,7 @@ StopTarget NextStopTarget(const StopConditions& stop, double t) {
 
 double Propagator::LocateEvent(const PropagatorOptions& options, const OdeSystem& system,
                                const StopConditions& stop, int i, double hb,
-                               PropagationResult& result) {
+                               PropagationResult& result, EventLocation* location) {
   const std::size_t ui = static_cast<std::size_t>(i);
   // Pre-side sign: the triggered side is where g * pre_sign <= 0.
   const double pre_sign = g_start_[ui] < 0.0 ? -1.0 : 1.0;
@@ -204,14 +204,25 @@ double Propagator::LocateEvent(const PropagatorOptions& options, const OdeSystem
           "') not located within " + std::to_string(options.max_event_iterations) +
           " iterations (bracket [" + Str(t_ + a) + ", " + Str(t_ + b) + "] s)");
     }
-    double c = stalled >= kStallLimit ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
-    if (!(c > a && c < b)) c = 0.5 * (a + b);
+    bool bisection = stalled >= kStallLimit;
+    double c = bisection ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
+    if (!(c > a && c < b)) {
+      c = 0.5 * (a + b);
+      bisection = true;
+    }
     if (!(c > a && c < b)) break;  // the bracket is down to adjacent doubles
     result.derivative_evaluations +=
         CompleteStep(options.tableau, system, t_, c, x_, x_trial_, workspace_);
     ++result.event_iterations;
     CheckFinite(x_trial_, t_, c);
     const double fc = EvaluateCondition(stop, i, t_ + c, x_trial_);
+    if (location != nullptr) {
+      if (location->trial_count == static_cast<int>(location->trials.size())) {
+        location->trials.emplace_back();
+      }
+      location->trials[static_cast<std::size_t>(location->trial_count++)] = {c, fc, bisection,
+                                                                             fc * pre_sign <= 0.0};
+    }
     if (fc * pre_sign <= 0.0) {
       b = c;
       fb = fc;
@@ -287,7 +298,8 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
   };
 
   // The listener's view of the step just accepted (from t_start over h; x_start_ to x_).
-  const auto tell = [&](double h, StepEnd end, int scheduled_index, int event_index) {
+  const auto tell = [&](double h, StepEnd end, int scheduled_index, int event_index,
+                        double full_step = 0.0, bool full_step_landed = false) {
     StepRecord step;
     step.t = t_start;
     step.h = h;
@@ -296,6 +308,12 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
     step.end = end;
     step.scheduled_index = scheduled_index;
     step.event_index = event_index;
+    step.full_step = full_step;
+    step.full_step_landed = full_step_landed;
+    if (end == StepEnd::kEvent) {
+      step.locations = locations_.data();
+      step.location_count = location_count_;
+    }
     listener->OnStep(stop, step);
   };
 
@@ -353,13 +371,26 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
     x_b_ = x_end_;
     g_b_ = g_end_;
     int primary = -1;
+    location_count_ = 0;
     for (int i = first; i < m; ++i) {
       const std::size_t ui = static_cast<std::size_t>(i);
       if (!Crossed(stop.events[ui].direction, g_start_[ui], g_b_[ui])) continue;
-      const double hi = LocateEvent(options, system, stop, i, hb, result);
+      EventLocation* location = nullptr;
+      if (listener != nullptr) {
+        if (location_count_ == static_cast<int>(locations_.size())) locations_.emplace_back();
+        location = &locations_[static_cast<std::size_t>(location_count_++)];
+        location->event_index = i;
+        location->g_start = g_start_[ui];
+        location->b = hb;
+        location->g_b = g_b_[ui];
+        location->trial_count = 0;
+        location->shortened = false;
+      }
+      const double hi = LocateEvent(options, system, stop, i, hb, result, location);
       if (primary >= 0 && !(hi < hb - tol)) continue;
       primary = i;
       if (hi < hb) {
+        if (location != nullptr) location->shortened = true;
         hb = hi;
         tb = t_ + hi;
         x_b_.swap(x_loc_);
@@ -380,7 +411,9 @@ void Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& sy
     t_ = tb;
     x_start_.swap(x_);
     x_.swap(x_b_);
-    if (listener != nullptr) tell(hb, StepEnd::kEvent, -1, primary);
+    if (listener != nullptr) {
+      tell(hb, StepEnd::kEvent, landing ? target.scheduled_index : -1, primary, h, landing);
+    }
     if (observer) observer(t_, x_);
     finish(StopReason::kEvent);
     return;

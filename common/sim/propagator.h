@@ -18,7 +18,9 @@
 // The returned state is therefore exactly one Runge-Kutta step of length h* from the step start
 // (the same first stage, the same tableau), so it is a smooth function of the initial state up
 // to where h* lies in its final bracket (at most event_time_tolerance), and g_i there is on the
-// triggered side (so resuming from it does not trigger event i again).
+// triggered side (so resuming from it does not trigger event i again). A StepListener sees each
+// location's bracket and trial steps (EventLocation), so that a variational pass can follow the
+// located length itself rather than the root it approximates.
 // When several events trigger in one step the earliest is returned, where an event located less
 // than the tolerance before a lower-indexed one does not count as earlier; every event on its
 // triggered side at the returned state is listed in simultaneous_events.
@@ -78,6 +80,30 @@ using StepObserver = std::function<void(double t, const Eigen::VectorXd& x)>;
 //! time), or on a located event.
 enum class StepEnd { kFree, kTarget, kEvent };
 
+//! One trial step of an event's location, as a StepListener sees it.
+struct EventTrial {
+  double h = 0.0;          //!< trial length [s]
+  double g = 0.0;          //!< the condition at the trial step's end
+  bool bisection = false;  //!< h is the bracket's midpoint (else its regula falsi point)
+  bool triggered = false;  //!< g on the triggered side: the bracket's triggered end moved to h
+};
+
+//! The location of one triggered event within a step: the bracket (0, b] it started from and
+//! its trial steps in order. The length it returns is the bracket's triggered end at the last
+//! trial (b itself without a trial that moved it).
+struct EventLocation {
+  int event_index = -1;  //!< index into StopConditions::events
+  double g_start = 0.0;  //!< the condition at the step start (the bracket's end 0)
+  double b = 0.0;        //!< [s] the bracket's triggered end it started from
+  double g_b = 0.0;      //!< the condition there
+  //! The trial steps (the first trial_count entries; the vector keeps its storage).
+  std::vector<EventTrial> trials;
+  int trial_count = 0;
+  //! The located length became the step's (the events located before it in the step, if any,
+  //! lie later); the next location of the step starts from it.
+  bool shortened = false;
+};
+
 //! One accepted step, as a StepListener sees it.
 struct StepRecord {
   double t = 0.0;                            //!< start [s]
@@ -85,8 +111,16 @@ struct StepRecord {
   const Eigen::VectorXd* x_start = nullptr;  //!< state at t
   const Eigen::VectorXd* x_end = nullptr;    //!< state at t + h (for kTarget exactly the target)
   StepEnd end = StepEnd::kFree;
-  int scheduled_index = -1;  //!< kTarget: index into scheduled_times, -1 for the stop time
-  int event_index = -1;      //!< kEvent: index into events of the located (primary) event
+  //! kTarget, and kEvent whose full trial step landed on a target (full_step_landed): index into
+  //! scheduled_times, -1 for the stop time.
+  int scheduled_index = -1;
+  int event_index = -1;  //!< kEvent: index into events of the located (primary) event
+  //! kEvent: the full trial step's length [s] (the bracket of the first location) and whether it
+  //! landed on a target (scheduled_index), and every event located in the step, in order.
+  double full_step = 0.0;
+  bool full_step_landed = false;
+  const EventLocation* locations = nullptr;
+  int location_count = 0;
 };
 
 //! Sees every accepted step (before the StepObserver): what a variational pass needs to follow
@@ -166,8 +200,10 @@ class Propagator {
  private:
   // Locates event i in (0, hb] of the step from (t_, x_) (first stage in workspace_), with the
   // state at hb in x_b_; returns h* and leaves its state in x_loc_.
+  // With `location` (not null) every trial step is recorded there.
   double LocateEvent(const PropagatorOptions& options, const OdeSystem& system,
-                     const StopConditions& stop, int i, double hb, PropagationResult& result);
+                     const StopConditions& stop, int i, double hb, PropagationResult& result,
+                     EventLocation* location);
 
   RungeKuttaWorkspace workspace_;
   std::optional<PropagatorOptions> validated_options_;  // the options last found valid
@@ -181,6 +217,9 @@ class Propagator {
   std::vector<double> g_start_;  // conditions at (t_, x_)
   std::vector<double> g_end_;    // conditions at the end of the full trial step
   std::vector<double> g_b_;      // conditions at the triggered end of the bracket
+  // For a listener: the events located in the current step (the first location_count_).
+  std::vector<EventLocation> locations_;
+  int location_count_ = 0;
 };
 
 }  // namespace titan::sim

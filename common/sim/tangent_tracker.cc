@@ -4,8 +4,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "common/util/messages.h"
-
 namespace titan::sim {
 
 TangentTracker::TangentTracker(ButcherTableau tableau, TangentSystem& system, TangentScalar t0,
@@ -104,41 +102,69 @@ void TangentTracker::OnStep(const StopConditions& stop, const StepRecord& step) 
       break;
     }
     case StepEnd::kEvent: {
-      const std::string_view condition = conditions_.at(static_cast<std::size_t>(step.event_index));
-      // At the located length, derivatives at fixed h.
-      const TangentScalar h(step.h);
-      TangentVector x_fixed = Step(t_, h, x_);
-      for (Eigen::Index i = 0; i < x_fixed.size(); ++i) x_fixed[i].a = (*step.x_end)[i];
-      const TangentScalar g_fixed = system_.TangentCondition(condition, t_ + h, x_fixed);
-      // The derivative of the step and of g along h alone: a pass with h seeded along direction
-      // 0 and the time and state held, less the same pass with h held. The difference takes
-      // out what the system's own jets (seeded controls, held guidance parameters) put on
-      // direction 0.
-      TangentVector x_values(x_.size());
-      for (Eigen::Index i = 0; i < x_.size(); ++i) x_values[i] = TangentScalar(x_[i].a);
-      const TangentScalar t_value(t_.a);
-      const TangentScalar h_seed = TangentScalar::Seed(step.h, 0);
-      TangentVector x_h = Step(t_value, h_seed, x_values);
-      TangentVector x_0 = Step(t_value, h, x_values);
-      for (Eigen::Index i = 0; i < x_h.size(); ++i) x_h[i].a = x_0[i].a = (*step.x_end)[i];
-      const double dg_dh = system_.TangentCondition(condition, t_value + h_seed, x_h).v[0] -
-                           system_.TangentCondition(condition, t_value + h, x_0).v[0];
-      for (Eigen::Index i = 0; i < x_h.size(); ++i) x_h[i].v[0] -= x_0[i].v[0];
-      if (!(std::abs(dg_dh) > 0.0) || !std::isfinite(dg_dh)) {
-        throw std::runtime_error(
-            "TangentTracker: event condition '" + std::string(condition) +
-            "' does not cross zero transversally at t = " + util::Str(step.t + step.h) +
-            " s (dg/dt = " + util::Str(dg_dh) + "): its time has no derivative");
+      // The step's length as the propagator located it: from the full trial step's length,
+      // each location's regula falsi and bisection points in jets, taking the branches the
+      // double run took. Its derivative is that of the located length itself, which lies
+      // within the event time tolerance of the root and moves with the controls as the root
+      // does plus the (smooth) change of the condition's residual there.
+      TangentScalar hb =
+          step.full_step_landed ? TargetTime(stop, step.scheduled_index) - t_ : TangentScalar();
+      hb.a = step.full_step;
+      TangentVector x_b = Step(t_, hb, x_);
+      for (int k = 0; k < step.location_count; ++k) {
+        const EventLocation& location = step.locations[k];
+        TangentVector x_located;
+        const TangentScalar located = LocatedLength(location, hb, x_b, &x_located);
+        if (location.shortened) {
+          hb = located;
+          x_b = std::move(x_located);
+        }
       }
-      const TangentScalar::Vector dh = -g_fixed.v / dg_dh;
-      for (Eigen::Index i = 0; i < x_fixed.size(); ++i) x_fixed[i].v += x_h[i].v[0] * dh;
-      x_ = std::move(x_fixed);
-      t_ = TangentScalar(t_.a + step.h, t_.v + dh);
+      x_ = std::move(x_b);
+      t_ = t_ + hb;
       break;
     }
   }
   t_.a = step.end == StepEnd::kTarget ? t_.a : step.t + step.h;
   AlignValues(*step.x_end);
+}
+
+TangentScalar TangentTracker::LocatedLength(const EventLocation& location, const TangentScalar& b0,
+                                            const TangentVector& x_b0,
+                                            TangentVector* x_located) const {
+  const std::string_view condition = conditions_.at(static_cast<std::size_t>(location.event_index));
+  const auto condition_at = [&](const TangentScalar& h, const TangentVector& x, double value) {
+    TangentScalar g = system_.TangentCondition(condition, t_ + h, x);
+    g.a = value;
+    return g;
+  };
+  // LocateEvent's bracket (sim/propagator.cc): a on the pre side, b on the triggered side.
+  TangentScalar a(0.0);
+  TangentScalar fa = condition_at(a, x_, location.g_start);
+  TangentScalar b = b0;
+  TangentScalar fb = condition_at(b, x_b0, location.g_b);
+  *x_located = x_b0;
+  int last_moved = 0;  // +1: b moved last, -1: a moved last
+  for (int k = 0; k < location.trial_count; ++k) {
+    const EventTrial& trial = location.trials[static_cast<std::size_t>(k)];
+    TangentScalar c = trial.bisection ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
+    c.a = trial.h;
+    TangentVector x_c = Step(t_, c, x_);
+    const TangentScalar fc = condition_at(c, x_c, trial.g);
+    if (trial.triggered) {
+      b = c;
+      fb = fc;
+      *x_located = std::move(x_c);
+      if (last_moved == +1) fa *= 0.5;  // Illinois, as the double run
+      last_moved = +1;
+    } else {
+      a = c;
+      fa = fc;
+      if (last_moved == -1) fb *= 0.5;
+      last_moved = -1;
+    }
+  }
+  return b;
 }
 
 void TangentTracker::OnEventFired(std::string_view name, double t, const Eigen::VectorXd& x) {

@@ -7,10 +7,17 @@
 //   - a step of nominal length h from (t, x): x' = Phi_h(t, x), t' = t + h (h a constant);
 //   - a step that lands on a target time T: h = T - t, where T is fixed, or moves with the
 //     event it is counted from (an event delay, a guidance cycle): its jet is that event's;
-//   - a step that ends on a located condition event g(t + h, Phi_h(t, x)) = 0: h is an implicit
-//     function of (t, x), dh = -(dg at fixed h) / (dg/dh), with dg/dh through the step itself
-//     (the paper's dt/dx at an event whose time depends on the state); the time and the state
-//     at the event take that dh.
+//   - a step that ends on a located condition event: h is the length the propagator's locator
+//     returned, the end of its final bracket on the triggered side (within the event time
+//     tolerance of the root of g(t + h, Phi_h(t, x)) = 0, not on it). Its jet replays the
+//     locator (the propagator's EventLocation): the bracket from the step start to the full
+//     step, then each trial step's regula falsi or bisection point in jets, the trial step and
+//     its condition in jets, the bracket updated on the branches the double run took. So dh is
+//     the derivative of the located length itself: the root's implicit derivative -(dg at
+//     fixed h) / (dg/dh) plus the change of the condition's residual there, which moves
+//     smoothly with the trajectory while the locator takes the same trial steps (and shows in
+//     a near-cancelling partial such as the semi-major axis at the cutoff on |v| = v_aim);
+//     the time and the state at the event take that dh.
 // After each step the jets' values are set to the double run's (the derivatives stay), so the
 // linearisation follows the trajectory exactly. When an event fires its time jet is recorded and
 // the system's TangentJump applies the jump's derivative. Mode changes need nothing more: the
@@ -56,6 +63,10 @@ class TangentTracker final : public SequenceListener {
  private:
   TangentScalar TargetTime(const StopConditions& stop, int scheduled_index) const;
   TangentScalar MovedWith(std::string_view event, double value) const;
+  // The length one event location of the step from (t_, x_) returns, in jets, from the bracket
+  // end b0 (state jets x_b0 there); *x_located gets the state jets at that length.
+  TangentScalar LocatedLength(const EventLocation& location, const TangentScalar& b0,
+                              const TangentVector& x_b0, TangentVector* x_located) const;
   void AlignValues(const Eigen::VectorXd& x);
 
   ButcherTableau tableau_;

@@ -169,6 +169,67 @@ TEST(Propagator, LocatesAFallingBodyOnTheDiscreteMap) {
   EXPECT_LT(r.event_iterations, 20);
 }
 
+// What a listener sees of a located event: the bracket it started from and every trial step,
+// each the condition of one Runge-Kutta step of its length from the step start, ending on the
+// located length (what a variational pass replays in jets).
+TEST(Propagator, ListenerSeesTheEventLocationsTrialSteps) {
+  struct Recorder final : StepListener {
+    void OnStep(const StopConditions&, const StepRecord& step) override {
+      if (step.end != StepEnd::kEvent) return;
+      ++event_steps;
+      record = step;
+      x_start = *step.x_start;
+      ASSERT_EQ(step.location_count, 1);
+      location = step.locations[0];
+    }
+    int event_steps = 0;
+    StepRecord record;
+    Eigen::VectorXd x_start;
+    EventLocation location;
+  };
+  const Rotation system;
+  Propagator propagator;
+  const PropagatorOptions options;
+  StopConditions stop;
+  stop.t_stop = 10.0;
+  stop.events = {Condition("x0 falls", 0, EventDirection::kFalling)};
+  Recorder recorder;
+  PropagationResult r;
+  propagator.Propagate(options, system, 0.0, Vec({1.0, 0.0}), stop, nullptr, r, &recorder);
+  ASSERT_EQ(r.reason, StopReason::kEvent);
+  // cos t falls through 0 at pi / 2; the RKL3 map with 0.5 s steps has a phase error of ~3e-3.
+  EXPECT_NEAR(r.t, 0.5 * std::acos(-1.0), 1e-2);
+  ASSERT_EQ(recorder.event_steps, 1);
+  const StepRecord& step = recorder.record;
+  const EventLocation& location = recorder.location;
+  EXPECT_EQ(step.full_step, 0.5);
+  EXPECT_FALSE(step.full_step_landed);
+  EXPECT_EQ(location.event_index, 0);
+  EXPECT_EQ(location.b, 0.5);
+  EXPECT_TRUE(location.shortened);
+  EXPECT_EQ(location.trial_count, r.event_iterations);
+  ASSERT_GE(location.trial_count, 2);
+  RungeKuttaWorkspace ws;
+  Eigen::VectorXd x;
+  Step(Rkl3(), system, step.t, 0.5, recorder.x_start, x, ws);
+  EXPECT_EQ(location.g_start, recorder.x_start(0));
+  EXPECT_EQ(location.g_b, x(0));
+  // The first trial is the regula falsi point of the whole step, bit for bit.
+  const EventTrial& first = location.trials[0];
+  EXPECT_FALSE(first.bisection);
+  EXPECT_EQ(first.h, 0.5 - location.g_b * 0.5 / (location.g_b - location.g_start));
+  double located = location.b;
+  for (int k = 0; k < location.trial_count; ++k) {
+    const EventTrial& trial = location.trials[static_cast<std::size_t>(k)];
+    Step(Rkl3(), system, step.t, trial.h, recorder.x_start, x, ws);
+    EXPECT_EQ(trial.g, x(0)) << "trial " << k;
+    EXPECT_EQ(trial.triggered, trial.g <= 0.0) << "trial " << k;
+    if (trial.triggered) located = trial.h;
+  }
+  EXPECT_EQ(located, step.h);
+  EXPECT_EQ(step.t + step.h, r.t);
+}
+
 TEST(Propagator, EventTimeIsASmoothFunctionOfTheInitialState) {
   // dt*/dh0 = 1 / sqrt(v0^2 + 2 g h0) for the free fall. The central difference with dh0 = 1e-3 m
   // has a truncation error ~1e-11 relative; each located time may sit anywhere in its final

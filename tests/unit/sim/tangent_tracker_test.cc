@@ -80,11 +80,12 @@ std::vector<EventSpec> Specs() {
 constexpr double kTMax = 4.1;  // [s]
 
 SequenceResult RunBall(const Eigen::Vector2d& x0, TangentTracker* tracker = nullptr,
-                       Ball* ball = nullptr) {
+                       Ball* ball = nullptr, double event_time_tolerance = 1e-9) {
   Ball own;
   Ball& b = ball != nullptr ? *ball : own;
   PropagatorOptions options;
   options.nominal_step = 0.2;
+  options.event_time_tolerance = event_time_tolerance;
   return RunSequence(options, b, 0.0, x0, Specs(), kTMax, nullptr, tracker);
 }
 
@@ -127,6 +128,52 @@ TEST(TangentTracker, StateTransitionMatrixIsTheDerivativeOfTheDiscreteMapAcrossE
   // The apex time depends on v0 (about 1/g per m/s), not on y0.
   EXPECT_NEAR(tracker.EventTime("apex")->v[1], 1.0 / 9.81, 0.02);
   EXPECT_EQ(tracker.EventTime("apex")->v[0], 0.0);
+}
+
+// The apex located with a coarse tolerance (1e-3 s): the run's apex is the end of the final
+// bracket on the triggered side, where the speed is not zero but a residual that moves with the
+// initial state, smoothly while the locator takes the same trial steps. The jets must follow
+// that located time (its regula falsi and bisection points in jets), not the root of v = 0:
+// with the root's implicit derivative the speed at the apex would have no derivative at all.
+TEST(TangentTracker, EventTimeIsTheDerivativeOfTheLocatedTimeNotOfTheRoot) {
+  const double tolerance = 1e-3;  // [s]
+  const Eigen::Vector2d x0(1.0, 12.0);
+  Ball ball;
+  TangentVector x0_jet(2);
+  x0_jet[0] = TangentScalar::Seed(x0[0], 0);
+  x0_jet[1] = TangentScalar::Seed(x0[1], 1);
+  TangentTracker tracker(PropagatorOptions{}.tableau, ball, TangentScalar(0.0), x0_jet);
+  tracker.StopAfter("apex");
+  const SequenceResult r = RunBall(x0, &tracker, &ball, tolerance);
+  const EventRecord* apex = r.Find("apex");
+  ASSERT_NE(apex, nullptr);
+  EXPECT_EQ(tracker.x()[1].a, apex->x_after[1]);
+  // Central differences of the located apex (step 1e-6: the perturbed runs take the same trial
+  // steps, so the located time is smooth across them).
+  const double d = 1e-6;
+  for (int j = 0; j < 2; ++j) {
+    Eigen::Vector2d up = x0, down = x0;
+    up[j] += d;
+    down[j] -= d;
+    const SequenceResult ru = RunBall(up, nullptr, nullptr, tolerance);
+    const SequenceResult rd = RunBall(down, nullptr, nullptr, tolerance);
+    const Eigen::VectorXd phi = (ru.Find("apex")->x_after - rd.Find("apex")->x_after) / (2 * d);
+    const double dt = (ru.Find("apex")->t - rd.Find("apex")->t) / (2 * d);
+    std::printf(
+        "[ measure ] apex column %d: tangent (%.9f, %.9f), central (%.9f, %.9f); d(t_apex): "
+        "%.9f vs %.9f; v at the apex %.3e m/s\n",
+        j, tracker.x()[0].v[j], tracker.x()[1].v[j], phi[0], phi[1],
+        tracker.EventTime("apex")->v[j], dt, apex->x_after[1]);
+    // The differences' own error: rounding 1e-16 / d and the step's O(d^2), both below 1e-9.
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(tracker.x()[i].v[j], phi[i], 1e-8 * (1 + std::abs(phi[i])));
+    }
+    EXPECT_NEAR(tracker.EventTime("apex")->v[j], dt, 1e-8);
+  }
+  // The residual and its derivative along v0 are far above that: the root's derivative (no
+  // change of v at the apex) would miss by 1e-6.
+  EXPECT_GT(std::abs(apex->x_after[1]), 1e-7);
+  EXPECT_GT(std::abs(tracker.x()[1].v[1]), 1e-6);
 }
 
 TEST(TangentTracker, StopsFollowingAfterTheNamedEvent) {

@@ -52,14 +52,12 @@ void CheckAgainstCentralDifferences(FlightModel model, const std::string& wind_n
   for (const auto& e : check.entries) {
     const std::string row =
         e.constraint < spec.constraints.size() ? spec.constraints[e.constraint].name : "margin";
-    // The park-orbit rows are near-cancellations (the guidance steers the orbit onto the
-    // target: the semi-major axis's partials are 1e-5 of the position and velocity terms they
-    // are made of), so residuals far below the state partials' own agreement show in them; they
-    // are held to kLooseAgreement and reported apart.
-    if (row.rfind("poi_", 0) == 0) {
-      EXPECT_TRUE(e.agrees || e.agrees_loosely) << row << " / " << spec.controls[e.control].name;
-      continue;
-    }
+    // The park-orbit rows too, although they are near-cancellations (the guidance steers the
+    // orbit onto the target: the semi-major axis's partials are 1e-5 of the position and
+    // velocity terms they are made of), so a term of 1e-8 of those shows in them: in calm wind
+    // the cutoff's located speed lies 3.5e-9 m/s past the aim, a residual that moves with the
+    // controls, and the rows agree only because the variational pass follows the located
+    // cutoff time rather than the root of |v| = v_aim (sim/tangent_tracker.h).
     EXPECT_TRUE(e.agrees) << row << " / " << spec.controls[e.control].name << ": NAVE " << e.nave
                           << ", central " << e.central[1];
     if (e.best_relative >= PartialCheck::kAgreement) {
@@ -76,8 +74,7 @@ void CheckAgainstCentralDifferences(FlightModel model, const std::string& wind_n
   // stage I aim (radius, radius rate) and the stage II cutoff's true anomaly.
   EXPECT_EQ(spec.controls.size(), 15u);
   EXPECT_EQ(covered, (static_cast<int>(spec.constraints.size()) + 1) * 15);
-  std::printf("[ measure ]   park-orbit rows within %.0e only: %d (worst %.1e)\n",
-              PartialCheck::kLooseAgreement, check.within_loose, check.worst_loose);
+  EXPECT_EQ(check.within_loose, 0);
   EXPECT_GE(by_relative, covered * 80 / 100);
 }
 
