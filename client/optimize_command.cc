@@ -37,8 +37,8 @@ int RunOptimize(int argc, const char* const* argv) {
        "NAME"},
       {"seeds", true, "JSON file {\"controls\": {name: value}} (default: the mission's)", "FILE"},
       {"gradients", true,
-       "nave (the variational pass), or central or forward finite differences (default: "
-       "central)",
+       "nave (the variational pass), or central or forward finite differences (default: nave; "
+       "central for the 3-DOF classical form, which has no variational pass)",
        "NAME"},
       {"algorithm", true,
        "slsqp (SQP) or auglag (augmented Lagrangian around L-BFGS, a slower cross-check; "
@@ -60,8 +60,14 @@ int RunOptimize(int argc, const char* const* argv) {
   const std::string model_name = ReadModelName(cl);
   const auto model =
       model_name == "6dof" ? targeting::FlightModel::k6Dof : targeting::FlightModel::k3Dof;
+  const std::string form_name = cl.GetString("form", "loads");
+  if (form_name != "loads" && form_name != "classical") {
+    throw std::invalid_argument("option --form: '" + form_name + "' is not loads or classical");
+  }
   targeting::SolverOptions options;
-  const std::string gradients = cl.GetString("gradients", "central");
+  // NAVE by default; the classical 3-DOF form (ideal load relief) has no variational pass.
+  const bool classical_3dof = model == targeting::FlightModel::k3Dof && form_name == "classical";
+  const std::string gradients = cl.GetString("gradients", classical_3dof ? "central" : "nave");
   if (gradients == "central" || gradients == "nave") {
     options.gradients.scheme = targeting::FiniteDifferenceOptions::kCentral;
   } else if (gradients == "forward") {
@@ -84,10 +90,6 @@ int RunOptimize(int argc, const char* const* argv) {
   const mission::Mission& mission = inputs.mission;
   const environment::WindProfile& wind = inputs.wind;
   const std::string& wind_file = inputs.wind_file;
-  const std::string form_name = cl.GetString("form", "loads");
-  if (form_name != "loads" && form_name != "classical") {
-    throw std::invalid_argument("option --form: '" + form_name + "' is not loads or classical");
-  }
   const auto spec = targeting::LoadTargetingSpec(
       mission, form_name == "loads" ? targeting::TargetingForm::kLoads
                                     : targeting::TargetingForm::kClassical);

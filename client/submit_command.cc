@@ -107,7 +107,8 @@ int RunSubmit(const util::CommandLine& cl, bool optimize) {
   request.seeds(SeedsFromArgument(cl.GetString("seeds", "")));
   titan::RequestOptions options;
   options.model(cl.GetString("model", "6dof"));
-  options.gradient_method(optimize ? cl.GetString("gradients", "central") : "");
+  // Empty: the server's default (nave where the problem has a variational pass).
+  options.gradient_method(optimize ? cl.GetString("gradients", "") : "");
   options.simulate_only(!optimize);
   const long max_iterations = cl.GetInt("max-iterations", 0);
   if (max_iterations < 0 || max_iterations > 1000000) {

@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
           "X"},
          {"gradients", true,
           "optimize: nave (the variational pass), or central or forward differences (default: "
+          "the server's: nave, central for a 3-DOF problem of the classical form; latency: "
           "central)",
           "NAME"},
          {"optimize", false, "latency: time optimisation requests (with --max-iterations)", ""},

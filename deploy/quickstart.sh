@@ -60,7 +60,8 @@ echo "== The same flight into the bundled (synthetic) Cape Canaveral winter soun
 
 echo
 echo "== The main job: the stage II propellant margin optimised over the mission's targeting"
-echo "   controls (6-DOF, calm; SQP with central differences on 2 threads of the server) =="
+echo "   controls (6-DOF, calm; SQP with the NAVE partials, the variational passes on 2 threads"
+echo "   of the server) =="
 opt_rc=0
 "$bin/titan-client" optimize --server quickstart --mission titan4 --wind data/winds/calm.csv \
   --max-iterations 100 || opt_rc=$?

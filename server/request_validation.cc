@@ -104,7 +104,7 @@ Job ValidateRequest(const titan::TargetingRequest& request, const MissionCatalog
   const std::string& gradient = o.gradient_method();
   if (!gradient.empty() && gradient != "nave" && gradient != "forward" && gradient != "central") {
     Reject("options.gradient_method: unknown method '" + gradient +
-           "' (expected nave, central, forward or empty for central)");
+           "' (expected nave, central, forward or empty for the default)");
   }
   if (!job.simulate_only) {
     if (job.spec == nullptr) {
@@ -121,7 +121,10 @@ Job ValidateRequest(const titan::TargetingRequest& request, const MissionCatalog
   }
   job.scheme = gradient == "forward" ? targeting::FiniteDifferenceOptions::kForward
                                      : targeting::FiniteDifferenceOptions::kCentral;
-  job.gradient_method = gradient.empty() ? "central" : gradient;
+  // The default: NAVE, except for the classical 3-DOF form, which has no variational pass.
+  const bool classical_3dof = job.model == "3dof" && job.spec != nullptr &&
+                              job.spec->form == targeting::TargetingForm::kClassical;
+  job.gradient_method = !gradient.empty() ? gradient : classical_3dof ? "central" : "nave";
   if (o.max_iterations() < 0) {
     Reject("options.max_iterations: " + std::to_string(o.max_iterations()) + " is negative");
   }

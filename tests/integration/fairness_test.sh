@@ -14,7 +14,7 @@ client() { "$bin/client/titan-client" simulate --server "$id" --model 3dof --jso
 
 # The worker busy for as long as the test needs: an optimisation, cancelled below.
 "$bin/client/titan-client" optimize --server "$id" --wind "$data/winds/severe.csv" \
-  --max-iterations 1000 --client-id fz --request-id fz-1 >/dev/null 2>&1 &
+  --max-iterations 1000 --gradients central --client-id fz --request-id fz-1 >/dev/null 2>&1 &
 fz_pid=$!
 wait_for_log "fz-1: running optimize"
 # fa's six requests, sent one after the other so that their order is known.

@@ -33,7 +33,7 @@ grep -q '"status": "SIMULATED"' "$work/kn.json" || fail "the later request was n
 echo "later request: ok"
 
 # A killed optimisation client: its job is cancelled when the server notices the client gone.
-"$bin/client/titan-client" optimize --server "$id" --max-iterations 200 \
+"$bin/client/titan-client" optimize --server "$id" --max-iterations 200 --gradients central \
   --client-id kx --request-id kx-1 >/dev/null 2>&1 &
 kx_pid=$!
 wait_for_log "kx-1: running optimize"

@@ -39,12 +39,12 @@ wait_for_log_within() {
 # --- round trip: 3-DOF, at most 3 iterations
 set +e
 client optimize --client-id oa --request-id oa-1 --model 3dof --max-iterations 3 \
-  --out "$work/a.json" --json >"$work/a.stdout" 2>"$work/a.progress"
+  --gradients central --out "$work/a.json" --json >"$work/a.stdout" 2>"$work/a.progress"
 rc=$?
 set -e
 [ "$rc" -le 1 ] || { cat "$work/a.progress"; fail "optimize exited $rc"; }
 "$bin/client/titan-top" optimize --model 3dof --max-iterations 3 --threads 1 --json \
-  >"$work/local.json" 2>/dev/null || true
+  --gradients central >"$work/local.json" 2>/dev/null || true
 python3 - "$work" "$rc" <<'PY' || fail "round-trip checks"
 import json, sys
 w, rc = sys.argv[1], int(sys.argv[2])
@@ -131,7 +131,7 @@ PY
 # --- the same request id again (same client): answered from the existing job, not run again
 set +e
 client optimize --client-id oa --request-id oa-1 --model 3dof --max-iterations 3 \
-  --out "$work/a2.json" >/dev/null 2>&1
+  --gradients central --out "$work/a2.json" >/dev/null 2>&1
 set -e
 [ "$(grep -c 'oa-1: running optimize' "$work/server.log")" -eq 1 ] || fail "oa-1 ran twice"
 wait_for_log "oa-1: repeated by client oa"
@@ -143,7 +143,7 @@ sys.exit(0 if a["objective"] == b["objective"] and a["controls"] == b["controls"
 echo "repeated request id: ok"
 
 # --- a long 6-DOF optimisation runs; bad seeds are rejected meanwhile; a cancel stops it
-"$bin/client/titan-client" optimize --server "$id" --client-id ob --request-id ob-1 --json >"$work/b.json" 2>"$work/b.progress" &
+"$bin/client/titan-client" optimize --server "$id" --client-id ob --request-id ob-1 --gradients central --json >"$work/b.json" 2>"$work/b.progress" &
 b_pid=$!
 wait_for_iteration "$work/b.progress"
 expect_rejected() {
@@ -180,7 +180,7 @@ grep -q '"status": "SIMULATED"' "$work/after.json" || fail "the simulate after w
 echo "cancel of a running optimisation, then a simulation: ok"
 
 # --- an interrupted client sends a cancel; its optimisation stops
-"$bin/client/titan-client" optimize --server "$id" --client-id oc --request-id oc-1 --json >"$work/c.json" 2>"$work/c.progress" &
+"$bin/client/titan-client" optimize --server "$id" --client-id oc --request-id oc-1 --gradients central --json >"$work/c.json" 2>"$work/c.progress" &
 c_pid=$!
 wait_for_iteration "$work/c.progress"
 kill -INT "$c_pid"
@@ -193,7 +193,7 @@ echo "interrupted client: ok"
 # (a long job: the severe-wind 6-DOF optimisation with no iteration limit to speak of runs
 # for tens of seconds, longer than the server takes to notice the loss: 3 s of lease on an
 # idle machine, 18 s measured on a loaded one)
-"$bin/client/titan-client" optimize --server "$id" --client-id od --request-id od-1 \
+"$bin/client/titan-client" optimize --server "$id" --client-id od --request-id od-1 --gradients central \
   --wind "$data/winds/severe.csv" --max-iterations 1000 >/dev/null 2>"$work/d.progress" &
 d_pid=$!
 wait_for_iteration "$work/d.progress"
@@ -205,7 +205,7 @@ wait_for_log_within "od-1: CANCELLED" 30
 echo "client gone: ok (cancelled $(python3 -c 'import sys, time; print("%.1f" % (time.time() - float(sys.argv[1])))' "$killed") s after the kill, to 0.1 s)"
 
 # --- SIGTERM while an optimisation runs: CANCELLED with the best point, exit 0
-"$bin/client/titan-client" optimize --server "$id" --client-id oe --request-id oe-1 --json >"$work/e.json" 2>"$work/e.progress" &
+"$bin/client/titan-client" optimize --server "$id" --client-id oe --request-id oe-1 --gradients central --json >"$work/e.json" 2>"$work/e.progress" &
 e_pid=$!
 wait_for_iteration "$work/e.progress"
 stop_server

@@ -445,7 +445,7 @@ else:
                       partials("3dof", "data/winds/calm.csv")))
 L += ["", "## NAVE partials against central differences (check)", "",
       "`titan-top partials`: the variational pass (forward-mode jets through the same RKL3 stages,",
-      "the exact derivative of the discrete map; event times through their implicit derivative;",
+      "the exact derivative of the discrete map; located event times as the locator found them;",
       "each guidance cycle's solve through the implicit derivative of its fixed point) follows the",
       "whole flight. At a point (its controls, `--controls FILE`) it gives the partials of every",
       "constraint and of the margin with respect to every control: the 12 stage 0 rate controls,",

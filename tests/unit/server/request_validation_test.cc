@@ -166,8 +166,10 @@ TEST(RequestValidation, AcceptsAnOptimisationWithTheDefaultsForZeroOptions) {
   EXPECT_EQ(job.max_iterations, 50);
   EXPECT_EQ(job.max_time_s, 0.0);
   EXPECT_EQ(job.ftol_rel, kDefaultTolerance);
+  // NAVE partials by default (the mission's problem has the loads form: a variational pass),
+  // central differences at the points they do not cover.
   EXPECT_EQ(job.scheme, targeting::FiniteDifferenceOptions::kCentral);
-  EXPECT_EQ(job.gradient_method, "central");
+  EXPECT_EQ(job.gradient_method, "nave");
   // The seed is the mission's own control vector (no seeds sent).
   const auto mission_values = targeting::MissionControlValues(*job.mission, *job.spec);
   ASSERT_EQ(job.controls.size(), static_cast<Eigen::Index>(mission_values.size()));
@@ -207,6 +209,10 @@ TEST(RequestValidation, AcceptsNaveGradientsAndRejectsAnUnknownMethodNamingIt) {
   EXPECT_THAT(e, HasSubstr("options.gradient_method: unknown method 'adjoint'"));
   EXPECT_THAT(e, HasSubstr("expected nave, central, forward"));
   r.options().gradient_method("");
+  EXPECT_EQ(ValidateRequest(r, Missions(), kServer).gradient_method, "nave");
+  r.options().model("3dof");  // the loads form in 3-DOF has its variational pass too
+  EXPECT_EQ(ValidateRequest(r, Missions(), kServer).gradient_method, "nave");
+  r.options().gradient_method("central");
   EXPECT_EQ(ValidateRequest(r, Missions(), kServer).gradient_method, "central");
 }
 
