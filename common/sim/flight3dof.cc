@@ -145,6 +145,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
 
   //! The jets of the schedule's rates and accelerations: constants, plus the seeds.
   void SetTangentSeeds(const TangentSeeds& seeds) {
+    seed_activity_ = SeedActivity::Of(seeds, modes_.schedule());
     rate_jets_.emplace(modes_.schedule(), seeds.open_loop);
     modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate,
                          seeds.stage2_cutoff_true_anomaly);
@@ -171,6 +172,10 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   }
 
   std::string_view BreakTimeOrigin(double b) const override { return modes_.BreakTimeOrigin(b); }
+
+  bool TangentSeedsAct(double /*t0*/, double t1) const override {
+    return seed_activity_.Acts(t1, modes_.steering() != Steering::kOpenLoop);
+  }
 
   //! The sample quantities the constraints read, in jets.
   TangentSample TangentSampleAt(const TangentScalar& t, const TangentVector& x) const {
@@ -357,9 +362,11 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   double quaternion_gain_;
   bool ideal_load_relief_;
   double mission_epoch_angle_;
-  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
-  double load_relief_start_;                   // [s]
-  double load_relief_end_;                     // [s]
+  std::optional<OpenLoopRateJets> rate_jets_;
+  SeedActivity seed_activity_;  // when the pass's seeds can enter the derivatives  // the tangent
+                                // pass's rate schedule
+  double load_relief_start_;    // [s]
+  double load_relief_end_;      // [s]
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
   double staging_threshold_ = 0.0;
   double heating_threshold_ = 0.0;

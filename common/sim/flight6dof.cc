@@ -190,6 +190,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   // --- The variational pass (sim/tangent.h).
 
   void SetTangentSeeds(const TangentSeeds& seeds) {
+    seed_activity_ = SeedActivity::Of(seeds, modes_.schedule());
     rate_jets_.emplace(modes_.schedule(), seeds.open_loop);
     modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate,
                          seeds.stage2_cutoff_true_anomaly);
@@ -212,6 +213,10 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   }
 
   std::string_view BreakTimeOrigin(double b) const override { return modes_.BreakTimeOrigin(b); }
+
+  bool TangentSeedsAct(double /*t0*/, double t1) const override {
+    return seed_activity_.Acts(t1, modes_.steering() != Steering::kOpenLoop);
+  }
 
   void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) override {
     modes_.TangentOnEvent(name, t, x);
@@ -600,8 +605,10 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   const env::WindProfile* wind_;
   double quaternion_gain_;
   double epoch_angle_;
-  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
-  bool integral_reset_ = false;                // the last OnEvent zeroed the attitude integral
+  std::optional<OpenLoopRateJets> rate_jets_;
+  SeedActivity seed_activity_;   // when the pass's seeds can enter the derivatives  // the tangent
+                                 // pass's rate schedule
+  bool integral_reset_ = false;  // the last OnEvent zeroed the attitude integral
   const gnc::AutopilotSchedule& autopilot_;
   std::vector<double> autopilot_breaks_;
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();

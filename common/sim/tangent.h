@@ -61,6 +61,14 @@ class TangentSystem {
     (void)t;
     (void)x;
   }
+  //! Whether the seeds can enter the derivatives of a step from t0 to t1 [s] (in the mode the
+  //! step is taken in). While they cannot and every jet's derivatives are still zero, the
+  //! step's derivatives are zero too, and the tracker follows the values alone. Default: true.
+  virtual bool TangentSeedsAct(double t0, double t1) const {
+    (void)t0;
+    (void)t1;
+    return true;
+  }
 };
 
 }  // namespace titan::sim

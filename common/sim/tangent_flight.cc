@@ -1,11 +1,23 @@
 #include "common/sim/tangent_flight.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace titan::sim {
+
+SeedActivity SeedActivity::Of(const TangentSeeds& seeds, const gnc::OpenLoopSchedule& schedule) {
+  SeedActivity out;
+  for (const OpenLoopSeed& s : seeds.open_loop) {
+    out.open_loop_start = std::min(out.open_loop_start, schedule.segments().at(s.segment).t_start);
+  }
+  out.aims = seeds.stage1_aim_radius >= 0 || seeds.stage1_aim_radius_rate >= 0 ||
+             seeds.stage2_cutoff_true_anomaly >= 0;
+  out.initial_state = seeds.initial_state.size() > 0;
+  return out;
+}
 
 void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const {
   std::vector<bool> used(kTangentWidth, false);

@@ -7,12 +7,14 @@
 // each guidance cycle's solve in jets, the held parameters carried between cycles).
 
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "common/environment/wind_profile.h"
 #include "common/gnc/autopilot.h"
+#include "common/gnc/open_loop_steering.h"
 #include "common/mission/mission.h"
 #include "common/sim/flight3dof.h"
 #include "common/sim/tangent.h"
@@ -35,6 +37,22 @@ struct TangentSeeds {
   //! Throws std::invalid_argument naming the seed and the rule: directions in range and used
   //! once, axes 0..2, segments within the schedule, initial_state sized (state size x width).
   void Validate(std::size_t schedule_segments, int state_size) const;
+};
+
+//! When the seeds of a pass can first enter a flight's derivatives (TangentSystem::
+//! TangentSeedsAct): a seeded open-loop segment from its start time (a step ending there is
+//! flown with the segments active at its start), an aim once closed-loop guidance steers,
+//! seeds on the initial state from the start.
+struct SeedActivity {
+  double open_loop_start = std::numeric_limits<double>::infinity();  //!< [s]
+  bool aims = false;
+  bool initial_state = false;
+
+  static SeedActivity Of(const TangentSeeds& seeds, const gnc::OpenLoopSchedule& schedule);
+  //! Whether they can act in a step ending at t1 [s], guided: closed-loop guidance steers.
+  bool Acts(double t1, bool guided) const {
+    return initial_state || t1 > open_loop_start || (aims && guided);
+  }
 };
 
 //! The jets of one sample (a step end) of the flight.

@@ -11,6 +11,15 @@ TangentTracker::TangentTracker(ButcherTableau tableau, TangentSystem& system, Ta
     : tableau_(std::move(tableau)), system_(system), t_(t0), x_(std::move(x0)) {
   std::string why;
   if (!tableau_.Validate(&why)) throw std::invalid_argument("TangentTracker: tableau: " + why);
+  quiescent_ = DerivativesZero();
+}
+
+bool TangentTracker::DerivativesZero() const {
+  if (!t_.v.isZero(0.0)) return false;
+  for (Eigen::Index i = 0; i < x_.size(); ++i) {
+    if (!x_[i].v.isZero(0.0)) return false;
+  }
+  return true;
 }
 
 const TangentScalar* TangentTracker::EventTime(std::string_view name) const {
@@ -92,6 +101,15 @@ void TangentTracker::AlignValues(const Eigen::VectorXd& x) {
 void TangentTracker::OnStep(const StopConditions& stop, const StepRecord& step) {
   if (!active_) return;
   ++steps_;
+  if (quiescent_ && !system_.TangentSeedsAct(step.t, step.t + step.h)) {
+    // Zero derivatives in, no seed in the step: zero derivatives out.
+    ++value_steps_;
+    t_ = step.end == StepEnd::kTarget ? TargetTime(stop, step.scheduled_index)
+                                      : TangentScalar(step.t + step.h);
+    AlignValues(*step.x_end);
+    return;
+  }
+  quiescent_ = false;
   switch (step.end) {
     case StepEnd::kFree: {
       const TangentScalar h(step.h);
@@ -177,6 +195,7 @@ void TangentTracker::OnEventFired(std::string_view name, double t, const Eigen::
   t_.a = t;
   event_times_.insert_or_assign(std::string(name), t_);
   system_.TangentJump(name, t_, x_);
+  if (quiescent_) quiescent_ = DerivativesZero();
   AlignValues(x);
   if (name == stop_after_) active_ = false;
 }
@@ -185,6 +204,7 @@ void TangentTracker::OnBreakTimeReached(double t, const Eigen::VectorXd& x) {
   if (!active_) return;
   t_.a = t;
   system_.TangentBreakTime(t_, x_);
+  if (quiescent_) quiescent_ = DerivativesZero();
   AlignValues(x);
 }
 

@@ -49,7 +49,10 @@ class TangentTracker final : public SequenceListener {
   const TangentVector& x() const { return x_; }  //!< state jets there
   //! The time jet of a fired event, or null.
   const TangentScalar* EventTime(std::string_view name) const;
-  long long steps() const { return steps_; }  //!< steps differentiated
+  long long steps() const { return steps_; }  //!< steps followed
+  //! Of which followed by their values alone: before the seeds can act (TangentSystem::
+  //! TangentSeedsAct) while every derivative is still zero, a step's derivatives are zero.
+  long long value_steps() const { return value_steps_; }
 
   void BeginPropagation(const StopConditions& stop, const std::vector<ScheduledOrigin>& origins,
                         const std::vector<std::string_view>& conditions) override;
@@ -71,6 +74,7 @@ class TangentTracker final : public SequenceListener {
   TangentScalar LocatedLength(const EventLocation& location, const TangentScalar& b0,
                               const TangentVector& x_b0, TangentVector* x_located) const;
   void AlignValues(const Eigen::VectorXd& x);
+  bool DerivativesZero() const;
 
   ButcherTableau tableau_;
   TangentSystem& system_;
@@ -81,7 +85,9 @@ class TangentTracker final : public SequenceListener {
   std::map<std::string, TangentScalar, std::less<>> event_times_;
   std::string stop_after_;
   bool active_ = true;
+  bool quiescent_ = true;  // every derivative of t_ and x_ zero so far
   long long steps_ = 0;
+  long long value_steps_ = 0;
   mutable std::vector<TangentVector> k_;  // stage derivatives (scratch)
 };
 

@@ -178,6 +178,31 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
       out.control_covered[static_cast<std::size_t>(j)] = true;
     }
   }
+  // The passes' directions in the order the controls enter the flight (the schedule's segments
+  // in their order, which is their time order in the bundled mission; then the aims, which act
+  // once guidance steers), so that the last pass's seeds act as late as they can: until they
+  // do it follows the values alone (sim::SeedActivity). Each direction's derivatives are
+  // computed apart from the others', so the order changes no partial.
+  {
+    std::vector<std::size_t> order(seeds.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto entry = [&](std::size_t i) {
+      return aims[i] != 0 ? std::numeric_limits<std::size_t>::max() : seeds[i].segment;
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return entry(a) < entry(b); });
+    std::vector<sim::OpenLoopSeed> s2;
+    std::vector<int> a2;
+    std::vector<Eigen::Index> c2;
+    for (std::size_t i : order) {
+      s2.push_back(seeds[i]);
+      a2.push_back(aims[i]);
+      c2.push_back(columns[i]);
+    }
+    seeds = std::move(s2);
+    aims = std::move(a2);
+    columns = std::move(c2);
+  }
   out.jacobian_objective = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   const int passes =
       std::max(1, static_cast<int>((seeds.size() + kTangentWidth - 1) / kTangentWidth));

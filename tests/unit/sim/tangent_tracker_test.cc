@@ -56,6 +56,15 @@ class Ball final : public HybridSystem, public TangentSystem {
   void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
                           TangentVector& xdot) const override {
     Rhs(t, x[0], x[1], xdot[0], xdot[1]);
+    // The burn's 5 m/s^2 as a seeded parameter (direction 0) when asked for.
+    if (burn_ && seed_burn_) xdot[1].v[0] += 1.0;
+  }
+  bool TangentSeedsAct(double, double) const override { return !say_when_seeds_act_ || burn_; }
+  //! The burn's acceleration seeded on direction 0; say_when: TangentSeedsAct says the seed
+  //! acts only once the burn has started (else always, the default's answer).
+  void SeedBurn(bool say_when) {
+    seed_burn_ = true;
+    say_when_seeds_act_ = say_when;
   }
   TangentScalar TangentCondition(std::string_view, const TangentScalar&,
                                  const TangentVector& x) const override {
@@ -70,6 +79,8 @@ class Ball final : public HybridSystem, public TangentSystem {
   bool drag_ = false;
   bool burn_ = false;
   double apex_ = 0.0;
+  bool seed_burn_ = false;
+  bool say_when_seeds_act_ = false;
 };
 
 std::vector<EventSpec> Specs() {
@@ -128,6 +139,38 @@ TEST(TangentTracker, StateTransitionMatrixIsTheDerivativeOfTheDiscreteMapAcrossE
   // The apex time depends on v0 (about 1/g per m/s), not on y0.
   EXPECT_NEAR(tracker.EventTime("apex")->v[1], 1.0 / 9.81, 0.02);
   EXPECT_EQ(tracker.EventTime("apex")->v[0], 0.0);
+}
+
+// Seeds that act only from the burn on: the tracker follows the steps before it by their values
+// alone (their derivatives are zero), and the derivatives at the end are those of the pass that
+// differentiates every step, bit for bit.
+TEST(TangentTracker, FollowsTheValuesAloneUntilTheSeedsAct) {
+  const Eigen::Vector2d x0(1.0, 12.0);
+  PropagatorOptions options;
+  TangentVector zero(2);
+  zero[0] = TangentScalar(x0[0]);
+  zero[1] = TangentScalar(x0[1]);
+  Ball every_ball;
+  every_ball.SeedBurn(false);
+  TangentTracker every(options.tableau, every_ball, TangentScalar(0.0), zero);
+  const SequenceResult r = RunBall(x0, &every, &every_ball);
+  Ball late_ball;
+  late_ball.SeedBurn(true);
+  TangentTracker late(options.tableau, late_ball, TangentScalar(0.0), zero);
+  RunBall(x0, &late, &late_ball);
+  EXPECT_EQ(every.value_steps(), 0);
+  EXPECT_GT(late.value_steps(), 5);
+  EXPECT_LT(late.value_steps(), late.steps());
+  EXPECT_EQ(late.steps(), every.steps());
+  // d(v_end)/d(burn acceleration): the burn's duration, less what the drag takes back.
+  const double burning = r.t - r.Find("burn")->t;
+  EXPECT_GT(late.x()[1].v[0], 0.0);
+  EXPECT_LT(late.x()[1].v[0], burning);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(late.x()[i].a, every.x()[i].a);
+    EXPECT_EQ(late.x()[i].v, every.x()[i].v) << i;
+  }
+  EXPECT_EQ(late.t().v, every.t().v);
 }
 
 // The apex located with a coarse tolerance (1e-3 s): the run's apex is the end of the final
