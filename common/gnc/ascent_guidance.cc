@@ -75,8 +75,9 @@ GuidanceCycleResult AscentGuidance::Cycle(const StageAim& aim, double t, const E
                                           const Eigen::Vector3d& v_I,
                                           const VehiclePerformance& performance, double mu,
                                           const SteeringParameters& held, bool burn_to_depletion,
-                                          double burnout_time) const {
+                                          double burnout_time, SteeringSolveRecord* record) const {
   GuidanceCycleResult result;
+  if (record != nullptr) record->valid = false;
   if (IsFrozen(held, t)) {
     // Inputs are still checked so that misuse is reported whatever the phase of the burn.
     ValidateSteeringInputs("AscentGuidance::Cycle", aim, t, p_I, v_I, performance, mu, held,
@@ -87,8 +88,9 @@ GuidanceCycleResult AscentGuidance::Cycle(const StageAim& aim, double t, const E
     result.iterations = 0;
     return result;
   }
-  const SteeringSolution solution = SolveSteering(aim, t, p_I, v_I, performance, mu, held,
-                                                  burn_to_depletion, burnout_time, options_.solver);
+  const SteeringSolution solution =
+      SolveSteering(aim, t, p_I, v_I, performance, mu, held, burn_to_depletion, burnout_time,
+                    options_.solver, record);
   result.parameters = solution.parameters;
   result.solve_status = solution.status;
   result.iterations = solution.iterations;

@@ -71,10 +71,12 @@ class AscentGuidance {
   //! performance, mu [m^3/s^2]: frozen if IsFrozen(held, t), otherwise SolveSteering (see
   //! there for burn_to_depletion and burnout_time [s]) with held as the previous parameters.
   //! Throws std::invalid_argument as SolveSteering for invalid inputs (also when frozen).
+  //! record (if not null): SolveSteering's record of this cycle's solve (valid false when
+  //! frozen).
   GuidanceCycleResult Cycle(const StageAim& aim, double t, const Eigen::Vector3d& p_I,
                             const Eigen::Vector3d& v_I, const VehiclePerformance& performance,
                             double mu, const SteeringParameters& held, bool burn_to_depletion,
-                            double burnout_time) const;
+                            double burnout_time, SteeringSolveRecord* record = nullptr) const;
 
  private:
   AscentGuidanceOptions options_;

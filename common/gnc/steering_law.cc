@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -241,6 +242,13 @@ struct IterationState {
   Vec3<S> r_f, v_f, v_bias, r_bias, v_go;
 };
 inline constexpr int kIterationStateSize = 15;
+
+// The entries of an iteration state, 0..kIterationStateSize-1 (r_f, v_f, v_bias, r_bias, v_go).
+template <typename S>
+S& StateEntry(IterationState<S>& z, int i) {
+  Vec3<S>* parts[] = {&z.r_f, &z.v_f, &z.v_bias, &z.r_bias, &z.v_go};
+  return (*parts[i / 3])[i % 3];
+}
 
 // One iteration from state z: the next state and the law it solves for, or a stop (status
 // other than kConverged, which here means "the iteration completed"; next.r_f and next.v_f
@@ -582,20 +590,73 @@ ThrustIntegrals ComputeThrustIntegrals(double exhaust_velocity, double tau, doub
   return integrals;
 }
 
+namespace {
+
+std::array<double, 16> InputKey(const SolveInputs<double>& in) {
+  return {in.aim.radius, in.aim.radius_rate, in.aim.speed, in.aim.n.x(), in.aim.n.y(),
+          in.aim.n.z(),  in.r0.x(),          in.r0.y(),    in.r0.z(),    in.v0.x(),
+          in.v0.y(),     in.v0.z(),          in.ve,        in.tau,       in.t_available,
+          in.mu};
+}
+
+void Keep(const SolveInputs<double>& in, const IterationState<double>& z,
+          const SolveOutcome<double>& d, SteeringSolveRecord* record) {
+  record->valid = d.status == SolveStatus::kConverged;
+  if (!record->valid) return;
+  record->inputs = InputKey(in);
+  record->speed_aim = in.speed_aim;
+  IterationState<double> copy = z;
+  for (int i = 0; i < kIterationStateSize; ++i) {
+    record->fixed_point[static_cast<std::size_t>(i)] = StateEntry(copy, i);
+  }
+  const Eigen::Vector3d* parts[] = {&d.lambda, &d.lambda_dot, &d.r_f, &d.v_f};
+  for (int i = 0; i < 12; ++i) {
+    record->outcome[static_cast<std::size_t>(i)] = (*parts[i / 3])[i % 3];
+  }
+  record->outcome[12] = d.k;
+  record->outcome[13] = d.t_go;
+  record->iterations = d.iterations;
+}
+
+// The kept solve if its inputs are in's bit for bit (NaN speeds included).
+bool Recall(const SteeringSolveRecord& record, const SolveInputs<double>& in,
+            IterationState<double>* z, SolveOutcome<double>* d) {
+  const std::array<double, 16> key = InputKey(in);
+  if (!record.valid || record.speed_aim != in.speed_aim ||
+      std::memcmp(key.data(), record.inputs.data(), sizeof(double) * key.size()) != 0) {
+    return false;
+  }
+  for (int i = 0; i < kIterationStateSize; ++i) {
+    StateEntry(*z, i) = record.fixed_point[static_cast<std::size_t>(i)];
+  }
+  Eigen::Vector3d* parts[] = {&d->lambda, &d->lambda_dot, &d->r_f, &d->v_f};
+  for (int i = 0; i < 12; ++i) {
+    (*parts[i / 3])[i % 3] = record.outcome[static_cast<std::size_t>(i)];
+  }
+  d->k = record.outcome[12];
+  d->t_go = record.outcome[13];
+  d->iterations = record.iterations;
+  d->status = SolveStatus::kConverged;
+  return true;
+}
+
+}  // namespace
+
 SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vector3d& p_I,
                                const Eigen::Vector3d& v_I, const VehiclePerformance& performance,
                                double mu, const SteeringParameters& previous,
                                bool burn_to_depletion, double burnout_time,
-                               const SteeringSolverOptions& options) {
+                               const SteeringSolverOptions& options, SteeringSolveRecord* record) {
   ValidateSteeringInputs("SolveSteering", aim, t, p_I, v_I, performance, mu, previous,
                          burn_to_depletion, burnout_time, options);
   const double tau = performance.mass / performance.mass_flow;
   const AimOf<double> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
   // t_available may be +infinity for a speed aim.
-  const SolveOutcome<double> r =
-      SolveCore(MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t,
-                           mu, !burn_to_depletion),
-                options);
+  const SolveInputs<double> in = MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau,
+                                            burnout_time - t, mu, !burn_to_depletion);
+  IterationState<double> fixed_point;
+  const SolveOutcome<double> r = SolveCore(in, options, &fixed_point);
+  if (record != nullptr) Keep(in, fixed_point, r, record);
   SteeringSolution solution = ToSolution<SteeringSolution>(r, t, previous);
   solution.predicted_p_I = r.r_f;
   solution.predicted_v_I = r.v_f;
@@ -630,13 +691,6 @@ SteeringParameters Values(const TangentSteeringParameters& p) {
 }
 
 }  // namespace
-
-// The entries of an iteration state, 0..kIterationStateSize-1 (r_f, v_f, v_bias, r_bias, v_go).
-template <typename S>
-S& StateEntry(IterationState<S>& z, int i) {
-  Vec3<S>* parts[] = {&z.r_f, &z.v_f, &z.v_bias, &z.r_bias, &z.v_go};
-  return (*parts[i / 3])[i % 3];
-}
 
 IterationState<SteeringJet> ConstantState(IterationState<double> z) {
   IterationState<SteeringJet> out;
@@ -705,7 +759,8 @@ TangentSteeringSolution SolveSteeringTangent(
     const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
     const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,
     const TangentSteeringParameters& previous, bool burn_to_depletion,
-    const SteeringJet& burnout_time, const SteeringSolverOptions& options) {
+    const SteeringJet& burnout_time, const SteeringSolverOptions& options,
+    const SteeringSolveRecord* record) {
   StageAim aim_values;
   aim_values.radius = aim.radius.a;
   aim_values.radius_rate = aim.radius_rate.a;
@@ -719,12 +774,16 @@ TangentSteeringSolution SolveSteeringTangent(
   const AimOf<SteeringJet> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
   const SolveInputs<SteeringJet> in = MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(),
                                                  tau, burnout_time - t, mu, !burn_to_depletion);
-  IterationState<double> fixed_point;
-  const SolveOutcome<double> d = SolveCore(
+  // The double solve: the flight's own of this cycle when kept at the same inputs.
+  const SolveInputs<double> in_values =
       MakeInputs(AimOf<double>{aim.radius.a, aim.radius_rate.a, aim.speed.a, aim.orbit_normal_I},
                  Values(p_I), Values(v_I), performance.ExhaustVelocity(), tau.a,
-                 burnout_time.a - t.a, mu, !burn_to_depletion),
-      options, &fixed_point);
+                 burnout_time.a - t.a, mu, !burn_to_depletion);
+  IterationState<double> fixed_point;
+  SolveOutcome<double> d;
+  if (record == nullptr || !Recall(*record, in_values, &fixed_point, &d)) {
+    d = SolveCore(in_values, options, &fixed_point);
+  }
   // A converged solve: the implicit-function derivative at its fixed point (what the flight's
   // partials see: the iteration count itself is a step function of the state). Otherwise the
   // derivatives of the iteration as executed.

@@ -141,11 +141,25 @@ ThrustIntegrals ComputeThrustIntegrals(double exhaust_velocity, double tau, doub
 //! burn_to_depletion or a free speed without it; burnout_time NaN or not after t; a
 //! burn_to_depletion burnout_time that is infinite or leaves no mass; a previous marked valid
 //! with non-finite fields.
+//! A converged double solve, kept so that SolveSteeringTangent at the same inputs (the
+//! variational pass's solve of the same guidance cycle) takes it instead of solving again: the
+//! solve's inputs bit for bit, the state its last iteration started from, and its outcome.
+struct SteeringSolveRecord {
+  bool valid = false;  //!< a converged solve is kept
+  std::array<double, 16> inputs{};
+  bool speed_aim = false;
+  std::array<double, 15> fixed_point{};
+  std::array<double, 14> outcome{};
+  int iterations = 0;
+};
+
+//! record (if not null) keeps a converged solve (valid false otherwise).
 SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vector3d& p_I,
                                const Eigen::Vector3d& v_I, const VehiclePerformance& performance,
                                double mu, const SteeringParameters& previous,
                                bool burn_to_depletion, double burnout_time,
-                               const SteeringSolverOptions& options = {});
+                               const SteeringSolverOptions& options = {},
+                               SteeringSolveRecord* record = nullptr);
 
 //! The input checks of SolveSteering (see there), with messages prefixed by caller.
 void ValidateSteeringInputs(std::string_view caller, const StageAim& aim, double t,
@@ -193,11 +207,14 @@ struct TangentSteeringSolution {
 //! derivatives of the iteration as executed (every branch taken on the values). The
 //! performance's mass is a jet (thrust and flow constants). Throws as SolveSteering (checked on
 //! the values).
+//! record (if not null and kept from a solve at the same input values): that double solve,
+//! instead of solving again.
 TangentSteeringSolution SolveSteeringTangent(
     const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
     const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,
     const TangentSteeringParameters& previous, bool burn_to_depletion,
-    const SteeringJet& burnout_time, const SteeringSolverOptions& options = {});
+    const SteeringJet& burnout_time, const SteeringSolverOptions& options = {},
+    const SteeringSolveRecord* record = nullptr);
 
 //! ThrustDirection in jets.
 SteeringJet3 TangentThrustDirection(const TangentSteeringParameters& parameters,

@@ -319,9 +319,10 @@ void AscentModes::RunGuidance(double t, const Eigen::VectorXd& x) {
     if (failure_.kind == Failure::kNone) failure_ = {Failure::kNoPropellant, stage1, t, {}};
     return;
   }
-  const auto r = guidance_.Cycle(stage1 ? stage1_aim_ : stage2_aim_, t,
-                                 x.segment<3>(kPositionIndex), x.segment<3>(kVelocityIndex), perf,
-                                 env::wgs84::kGravitationalParameter, held_, stage1, burnout);
+  const auto r =
+      guidance_.Cycle(stage1 ? stage1_aim_ : stage2_aim_, t, x.segment<3>(kPositionIndex),
+                      x.segment<3>(kVelocityIndex), perf, env::wgs84::kGravitationalParameter,
+                      held_, stage1, burnout, tangent_ ? &last_solve_ : nullptr);
   held_ = r.parameters;
   if (!held_.valid) {
     // No parameters to fly yet: the attitude holds; a later converged cycle clears this.

@@ -194,6 +194,9 @@ class AscentModes {
     gnc::TangentStageAim stage2_aim;
   };
   std::optional<Tangent> tangent_;
+  // With the variational pass: the last guidance cycle's double solve, which the pass's solve
+  // of the same cycle takes instead of solving again.
+  gnc::SteeringSolveRecord last_solve_;
 };
 
 }  // namespace titan::sim

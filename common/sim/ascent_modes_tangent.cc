@@ -69,7 +69,7 @@ void AscentModes::TangentRunGuidance(const TangentScalar& t, const TangentVector
   const gnc::TangentSteeringSolution r = gnc::SolveSteeringTangent(
       stage1 ? tangent_->stage1_aim : tangent_->stage2_aim, t, Position(x), Velocity(x),
       stage.total_thrust_vac(), m, stage.total_flow(), environment::wgs84::kGravitationalParameter,
-      tangent_->held, stage1, burnout, guidance_.options().solver);
+      tangent_->held, stage1, burnout, guidance_.options().solver, &last_solve_);
   if (r.status != gnc::SolveStatus::kConverged) {
     throw std::logic_error("the variational pass's guidance solve did not converge at t = " +
                            std::to_string(t.a) + " s where the flight's did");

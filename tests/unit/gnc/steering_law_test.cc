@@ -689,5 +689,57 @@ TEST(SolveSteeringTangentTest, StageOneJetsAreThePartialsOfTheSolve) {
   CheckJetsAgainstCentralDifferences(StageOneCase(), "stage I");
 }
 
+// A solve's record (the flight's double solve of a guidance cycle) is what the variational
+// pass's solve at the same inputs takes: the same jets bit for bit as solving again; a record
+// altered shows in the result (so it is the one taken); one from other inputs is not taken.
+TEST(SolveSteeringTangentTest, TakesTheRecordOfTheSameSolve) {
+  const Case c = StageTwoCase();
+  SteeringSolveRecord record;
+  const SteeringSolution s = SolveSteering(c.aim, c.t, c.p, c.v, c.performance, kMu, {},
+                                           c.burn_to_depletion, c.burnout_time, {}, &record);
+  ASSERT_EQ(s.status, SolveStatus::kConverged);
+  ASSERT_TRUE(record.valid);
+  TangentStageAim aim;
+  aim.radius = SteeringJet::Seed(c.aim.radius, 7);
+  aim.radius_rate = SteeringJet(c.aim.radius_rate);
+  aim.speed = SteeringJet(c.aim.speed);
+  aim.orbit_normal_I = c.aim.orbit_normal_I;
+  SteeringJet3 p, v;
+  for (int i = 0; i < 3; ++i) {
+    p[i] = SteeringJet::Seed(c.p[i], i);
+    v[i] = SteeringJet::Seed(c.v[i], 3 + i);
+  }
+  const SteeringJet mass = SteeringJet::Seed(c.performance.mass, 6);
+  const auto solve = [&](const SteeringSolveRecord* r) {
+    return SolveSteeringTangent(aim, SteeringJet(c.t), p, v, c.performance.thrust, mass,
+                                c.performance.mass_flow, kMu, {}, c.burn_to_depletion,
+                                SteeringJet(c.burnout_time), {}, r);
+  };
+  const TangentSteeringSolution fresh = solve(nullptr);
+  const TangentSteeringSolution taken = solve(&record);
+  ASSERT_EQ(taken.status, SolveStatus::kConverged);
+  EXPECT_EQ(taken.iterations, fresh.iterations);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(taken.parameters.lambda_I[i].a, fresh.parameters.lambda_I[i].a);
+    EXPECT_EQ(taken.parameters.lambda_I[i].v, fresh.parameters.lambda_I[i].v);
+    EXPECT_EQ(taken.parameters.lambda_dot_I[i].v, fresh.parameters.lambda_dot_I[i].v);
+  }
+  EXPECT_EQ(taken.parameters.t_go.v, fresh.parameters.t_go.v);
+  EXPECT_EQ(taken.parameters.t_ref.v, fresh.parameters.t_ref.v);
+
+  SteeringSolveRecord altered = record;
+  altered.outcome[13] += 1.0;  // t_go
+  EXPECT_EQ(solve(&altered).parameters.t_go.a, fresh.parameters.t_go.a + 1.0);
+
+  SteeringSolveRecord other;
+  Case moved = c;
+  moved.p[0] += 100.0;
+  SolveSteering(moved.aim, moved.t, moved.p, moved.v, moved.performance, kMu, {},
+                moved.burn_to_depletion, moved.burnout_time, {}, &other);
+  ASSERT_TRUE(other.valid);
+  other.outcome[13] += 1.0;  // would show if taken
+  EXPECT_EQ(solve(&other).parameters.t_go.a, fresh.parameters.t_go.a);
+}
+
 }  // namespace
 }  // namespace titan::gnc
