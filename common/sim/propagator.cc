@@ -188,61 +188,48 @@ double Propagator::LocateEvent(const PropagatorOptions& options, const OdeSystem
   const std::size_t ui = static_cast<std::size_t>(i);
   // Pre-side sign: the triggered side is where g * pre_sign <= 0.
   const double pre_sign = g_start_[ui] < 0.0 ? -1.0 : 1.0;
-  double a = 0.0;
-  double fa = g_start_[ui];
-  double b = hb;
-  double fb = g_b_[ui];
+  EventBracket<double> k{0.0, g_start_[ui], hb, g_b_[ui]};
   x_loc_ = x_b_;
-  int last_moved = 0;  // +1: b moved last, -1: a moved last
-  double reference_width = b - a;
+  double reference_width = k.b - k.a;
   int stalled = 0;
   int iterations = 0;
-  while (b - a > options.event_time_tolerance && fb != 0.0) {
+  while (k.b - k.a > options.event_time_tolerance && k.fb != 0.0) {
     if (++iterations > options.max_event_iterations) {
       throw std::runtime_error(
           "Propagator: event " + std::to_string(i) + " ('" + stop.events[ui].name +
           "') not located within " + std::to_string(options.max_event_iterations) +
-          " iterations (bracket [" + Str(t_ + a) + ", " + Str(t_ + b) + "] s)");
+          " iterations (bracket [" + Str(t_ + k.a) + ", " + Str(t_ + k.b) + "] s)");
     }
     bool bisection = stalled >= kStallLimit;
-    double c = bisection ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
-    if (!(c > a && c < b)) {
-      c = 0.5 * (a + b);
+    double c = k.Trial(bisection);
+    if (!(c > k.a && c < k.b)) {
+      c = k.Trial(true);
       bisection = true;
     }
-    if (!(c > a && c < b)) break;  // the bracket is down to adjacent doubles
+    if (!(c > k.a && c < k.b)) break;  // the bracket is down to adjacent doubles
     result.derivative_evaluations +=
         CompleteStep(options.tableau, system, t_, c, x_, x_trial_, workspace_);
     ++result.event_iterations;
     CheckFinite(x_trial_, t_, c);
     const double fc = EvaluateCondition(stop, i, t_ + c, x_trial_);
+    const bool triggered = fc * pre_sign <= 0.0;
     if (location != nullptr) {
       if (location->trial_count == static_cast<int>(location->trials.size())) {
         location->trials.emplace_back();
       }
       location->trials[static_cast<std::size_t>(location->trial_count++)] = {c, fc, bisection,
-                                                                             fc * pre_sign <= 0.0};
+                                                                             triggered};
     }
-    if (fc * pre_sign <= 0.0) {
-      b = c;
-      fb = fc;
-      x_loc_.swap(x_trial_);
-      if (last_moved == +1) fa *= 0.5;  // Illinois: halve the stagnant end's value
-      last_moved = +1;
-    } else {
-      a = c;
-      fa = fc;
-      if (last_moved == -1) fb *= 0.5;
-      last_moved = -1;
-    }
-    if (b - a <= 0.5 * reference_width) {
-      reference_width = b - a;
+    k.Take(c, fc, triggered);
+    if (triggered) x_loc_.swap(x_trial_);
+    if (k.b - k.a <= 0.5 * reference_width) {
+      reference_width = k.b - k.a;
       stalled = 0;
     } else {
       ++stalled;
     }
   }
-  return b;
+  return k.b;
 }
 
 PropagationResult Propagator::Propagate(const PropagatorOptions& options, const OdeSystem& system,

@@ -80,6 +80,33 @@ using StepObserver = std::function<void(double t, const Eigen::VectorXd& x)>;
 //! time), or on a located event.
 enum class StepEnd { kFree, kTarget, kEvent };
 
+//! The bracket of an event's location within a step, (a, b] with a on the pre side and b on the
+//! triggered side, and its Illinois regula falsi (the stagnant end's condition halved): on
+//! doubles in the locator, in jets where a variational pass replays it.
+template <typename S>
+struct EventBracket {
+  S a, fa;             //!< [s] pre-side end and its condition
+  S b, fb;             //!< [s] triggered end and its condition
+  int last_moved = 0;  //!< +1: b moved last, -1: a moved last
+
+  //! The next trial length: the regula falsi point, or the midpoint.
+  S Trial(bool bisection) const { return bisection ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa); }
+  //! The bracket after a trial at c with condition fc, on the triggered side or not.
+  void Take(const S& c, const S& fc, bool triggered) {
+    if (triggered) {
+      b = c;
+      fb = fc;
+      if (last_moved == +1) fa *= 0.5;
+      last_moved = +1;
+    } else {
+      a = c;
+      fa = fc;
+      if (last_moved == -1) fb *= 0.5;
+      last_moved = -1;
+    }
+  }
+};
+
 //! One trial step of an event's location, as a StepListener sees it.
 struct EventTrial {
   double h = 0.0;          //!< trial length [s]

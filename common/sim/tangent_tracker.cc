@@ -161,33 +161,21 @@ TangentScalar TangentTracker::LocatedLength(const EventLocation& location, const
     g.a = value;
     return g;
   };
-  // LocateEvent's bracket (sim/propagator.cc): a on the pre side, b on the triggered side.
-  TangentScalar a(0.0);
-  TangentScalar fa = condition_at(a, x_, location.g_start);
-  TangentScalar b = b0;
-  TangentScalar fb = condition_at(b, x_b0, location.g_b);
+  // LocateEvent's bracket (sim/propagator.cc), its trials at the lengths the double run took.
+  EventBracket<TangentScalar> k{TangentScalar(0.0),
+                                condition_at(TangentScalar(0.0), x_, location.g_start), b0,
+                                condition_at(b0, x_b0, location.g_b)};
   *x_located = x_b0;
-  int last_moved = 0;  // +1: b moved last, -1: a moved last
-  for (int k = 0; k < location.trial_count; ++k) {
-    const EventTrial& trial = location.trials[static_cast<std::size_t>(k)];
-    TangentScalar c = trial.bisection ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
+  for (int n = 0; n < location.trial_count; ++n) {
+    const EventTrial& trial = location.trials[static_cast<std::size_t>(n)];
+    TangentScalar c = k.Trial(trial.bisection);
     c.a = trial.h;
     TangentVector x_c = Step(t_, c, x_);
     const TangentScalar fc = condition_at(c, x_c, trial.g);
-    if (trial.triggered) {
-      b = c;
-      fb = fc;
-      *x_located = std::move(x_c);
-      if (last_moved == +1) fa *= 0.5;  // Illinois, as the double run
-      last_moved = +1;
-    } else {
-      a = c;
-      fa = fc;
-      if (last_moved == -1) fb *= 0.5;
-      last_moved = -1;
-    }
+    k.Take(c, fc, trial.triggered);
+    if (trial.triggered) *x_located = std::move(x_c);
   }
-  return b;
+  return k.b;
 }
 
 void TangentTracker::OnEventFired(std::string_view name, double t, const Eigen::VectorXd& x) {

@@ -65,13 +65,7 @@ AerodynamicsModel::AerodynamicsModel(std::string name, const AeroReference& refe
 }
 
 AeroCoefficients AerodynamicsModel::Evaluate(double mach, double alpha, double beta) const {
-  AeroCoefficients c;
-  c.axial = tables_[kAxialForce].Evaluate(mach, alpha, beta);
-  c.side = tables_[kSideForce].Evaluate(mach, alpha, beta);
-  c.normal = tables_[kNormalForce].Evaluate(mach, alpha, beta);
-  c.roll = tables_[kRollMoment].Evaluate(mach, alpha, beta);
-  c.pitch = tables_[kPitchMoment].Evaluate(mach, alpha, beta);
-  c.yaw = tables_[kYawMoment].Evaluate(mach, alpha, beta);
+  AeroCoefficients c = EvaluateLoads(mach, alpha, beta);
   c.x_cp_normal = tables_[kCpNormal].Evaluate(mach, alpha, beta);
   c.x_cp_side = tables_[kCpSide].Evaluate(mach, alpha, beta);
   return c;

@@ -624,23 +624,34 @@ Eigen::Matrix<double, 8, 1> Flat(const SteeringParameters& p) {
   return f;
 }
 
+// A case's inputs in jets: the position along directions 0-2, the velocity 3-5, the mass 6
+// and the aim radius 7.
+struct SeededCase {
+  TangentStageAim aim;
+  SteeringJet3 p, v;
+  SteeringJet mass;
+};
+SeededCase SeededInputs(const Case& c) {
+  SeededCase s;
+  s.aim.radius = SteeringJet::Seed(c.aim.radius, 7);
+  s.aim.radius_rate = SteeringJet(c.aim.radius_rate);
+  s.aim.speed = SteeringJet(c.aim.speed);
+  s.aim.orbit_normal_I = c.aim.orbit_normal_I;
+  for (int i = 0; i < 3; ++i) {
+    s.p[i] = SteeringJet::Seed(c.p[i], i);
+    s.v[i] = SteeringJet::Seed(c.v[i], 3 + i);
+  }
+  s.mass = SteeringJet::Seed(c.performance.mass, 6);
+  return s;
+}
+
 // The jets of the solve along the position (3), the velocity (3), the mass and the aim radius
 // against central differences of SolveSteering (steps 30 m, 0.03 m/s, 3 kg, 30 m: the solve stops
 // within 1 mm and 1 um/s of its fixed point, so smaller steps see that, larger ones curvature).
 void CheckJetsAgainstCentralDifferences(const Case& c, const char* name) {
   const SteeringSolution s = Solve(c);
   ASSERT_EQ(s.status, SolveStatus::kConverged);
-  TangentStageAim aim;
-  aim.radius = SteeringJet::Seed(c.aim.radius, 7);
-  aim.radius_rate = SteeringJet(c.aim.radius_rate);
-  aim.speed = SteeringJet(c.aim.speed);
-  aim.orbit_normal_I = c.aim.orbit_normal_I;
-  SteeringJet3 p, v;
-  for (int i = 0; i < 3; ++i) {
-    p[i] = SteeringJet::Seed(c.p[i], i);
-    v[i] = SteeringJet::Seed(c.v[i], 3 + i);
-  }
-  const SteeringJet mass = SteeringJet::Seed(c.performance.mass, 6);
+  const auto [aim, p, v, mass] = SeededInputs(c);
   // The stage I burnout time moves with the mass only through its own definition (fixed here).
   const TangentSteeringSolution j = SolveSteeringTangent(
       aim, SteeringJet(c.t), p, v, c.performance.thrust, mass, c.performance.mass_flow, kMu, {},
@@ -699,17 +710,7 @@ TEST(SolveSteeringTangentTest, TakesTheRecordOfTheSameSolve) {
                                            c.burn_to_depletion, c.burnout_time, {}, &record);
   ASSERT_EQ(s.status, SolveStatus::kConverged);
   ASSERT_TRUE(record.valid);
-  TangentStageAim aim;
-  aim.radius = SteeringJet::Seed(c.aim.radius, 7);
-  aim.radius_rate = SteeringJet(c.aim.radius_rate);
-  aim.speed = SteeringJet(c.aim.speed);
-  aim.orbit_normal_I = c.aim.orbit_normal_I;
-  SteeringJet3 p, v;
-  for (int i = 0; i < 3; ++i) {
-    p[i] = SteeringJet::Seed(c.p[i], i);
-    v[i] = SteeringJet::Seed(c.v[i], 3 + i);
-  }
-  const SteeringJet mass = SteeringJet::Seed(c.performance.mass, 6);
+  const auto [aim, p, v, mass] = SeededInputs(c);
   const auto solve = [&](const SteeringSolveRecord* r) {
     return SolveSteeringTangent(aim, SteeringJet(c.t), p, v, c.performance.thrust, mass,
                                 c.performance.mass_flow, kMu, {}, c.burn_to_depletion,

@@ -90,6 +90,14 @@ std::vector<EventSpec> Specs() {
 
 constexpr double kTMax = 4.1;  // [s]
 
+// The initial state's jets seeded along directions 0 (height) and 1 (speed): the columns of Phi.
+TangentVector SeededState(const Eigen::Vector2d& x0) {
+  TangentVector x(2);
+  x[0] = TangentScalar::Seed(x0[0], 0);
+  x[1] = TangentScalar::Seed(x0[1], 1);
+  return x;
+}
+
 SequenceResult RunBall(const Eigen::Vector2d& x0, TangentTracker* tracker = nullptr,
                        Ball* ball = nullptr, double event_time_tolerance = 1e-9) {
   Ball own;
@@ -103,11 +111,8 @@ SequenceResult RunBall(const Eigen::Vector2d& x0, TangentTracker* tracker = null
 TEST(TangentTracker, StateTransitionMatrixIsTheDerivativeOfTheDiscreteMapAcrossEvents) {
   const Eigen::Vector2d x0(1.0, 12.0);
   Ball ball;
-  TangentVector x0_jet(2);
-  x0_jet[0] = TangentScalar::Seed(x0[0], 0);
-  x0_jet[1] = TangentScalar::Seed(x0[1], 1);
   PropagatorOptions options;
-  TangentTracker tracker(options.tableau, ball, TangentScalar(0.0), x0_jet);
+  TangentTracker tracker(options.tableau, ball, TangentScalar(0.0), SeededState(x0));
   const SequenceResult r = RunBall(x0, &tracker, &ball);
   ASSERT_NE(r.Find("apex"), nullptr);
   ASSERT_NE(r.Find("burn"), nullptr);
@@ -182,10 +187,7 @@ TEST(TangentTracker, EventTimeIsTheDerivativeOfTheLocatedTimeNotOfTheRoot) {
   const double tolerance = 1e-3;  // [s]
   const Eigen::Vector2d x0(1.0, 12.0);
   Ball ball;
-  TangentVector x0_jet(2);
-  x0_jet[0] = TangentScalar::Seed(x0[0], 0);
-  x0_jet[1] = TangentScalar::Seed(x0[1], 1);
-  TangentTracker tracker(PropagatorOptions{}.tableau, ball, TangentScalar(0.0), x0_jet);
+  TangentTracker tracker(PropagatorOptions{}.tableau, ball, TangentScalar(0.0), SeededState(x0));
   tracker.StopAfter("apex");
   const SequenceResult r = RunBall(x0, &tracker, &ball, tolerance);
   const EventRecord* apex = r.Find("apex");
@@ -222,10 +224,7 @@ TEST(TangentTracker, EventTimeIsTheDerivativeOfTheLocatedTimeNotOfTheRoot) {
 TEST(TangentTracker, StopsFollowingAfterTheNamedEvent) {
   const Eigen::Vector2d x0(1.0, 12.0);
   Ball ball;
-  TangentVector x0_jet(2);
-  x0_jet[0] = TangentScalar::Seed(x0[0], 0);
-  x0_jet[1] = TangentScalar::Seed(x0[1], 1);
-  TangentTracker tracker(PropagatorOptions{}.tableau, ball, TangentScalar(0.0), x0_jet);
+  TangentTracker tracker(PropagatorOptions{}.tableau, ball, TangentScalar(0.0), SeededState(x0));
   tracker.StopAfter("apex");
   const SequenceResult r = RunBall(x0, &tracker, &ball);
   EXPECT_FALSE(tracker.active());
