@@ -146,7 +146,7 @@ void PrintReport(const titan::Result& r, std::FILE* out) {
   if (!r.controls().empty()) {
     std::fprintf(out,
                  "\nObjective (stage II propellant margin) %.1f lb after %d iterations, %d "
-                 "trajectories\n",
+                 "evaluations (trajectories, or NAVE values and Jacobians)\n",
                  r.objective() / kLb, r.iterations(), r.evaluations());
   }
   if (!r.has_flight()) return;
