@@ -236,9 +236,7 @@ void BM_Optimize6DofSevereNave(benchmark::State& state) {
   const tg::TrajectoryProblem six(s.mission, s.loads, &s.severe, tg::FlightModel::k6Dof, {},
                                   &s.autopilot);
   const int threads = static_cast<int>(state.range(0));
-  tg::SolverOptions options = CentralOptions(threads);
-  options.use_problem_gradients = true;
-  options.problem_gradients_on_request = true;
+  const tg::SolverOptions options = tg::WithNaveGradients(CentralOptions(threads));
   const tg::NaveProblem::Options nave = tg::NaveOptionsFrom(options.gradients);
   tg::SolverSummary summary;
   tg::NaveProblem::Counters counters;

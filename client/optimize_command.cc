@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "client/flight_report.h"
 #include "client/report_units.h"
@@ -99,8 +100,7 @@ int RunOptimize(int argc, const char* const* argv) {
   std::optional<targeting::NaveProblem> nave;
   if (gradients == "nave") {
     nave.emplace(problem, targeting::NaveOptionsFrom(options.gradients));
-    options.use_problem_gradients = true;
-    options.problem_gradients_on_request = true;
+    options = targeting::WithNaveGradients(std::move(options));
   }
   const targeting::Problem& solved = nave ? static_cast<const targeting::Problem&>(*nave) : problem;
   const Eigen::VectorXd seed = ControlsFromOption(cl, "seeds", spec, problem.Seed());

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "client/report_units.h"
 #include "common/sim/flight6dof.h"
@@ -91,8 +92,7 @@ RunTable OptimiseHistory(const mission::Mission& mission, const environment::Win
   std::optional<targeting::NaveProblem> with_nave;
   if (nave) {
     with_nave.emplace(problem, targeting::NaveOptionsFrom(options.gradients));
-    options.use_problem_gradients = true;
-    options.problem_gradients_on_request = true;
+    options = targeting::WithNaveGradients(std::move(options));
   }
   const targeting::Problem& solved =
       with_nave ? static_cast<const targeting::Problem&>(*with_nave) : problem;

@@ -231,9 +231,7 @@ int RunTable6(int argc, const char* const* argv) {
     // The same optimisation with the NAVE partials (central differences at a point the
     // variational pass does not cover, counted).
     const targeting::NaveProblem six_nave(six, targeting::NaveOptionsFrom(options.gradients));
-    targeting::SolverOptions nave_solver = options;
-    nave_solver.use_problem_gradients = true;
-    nave_solver.problem_gradients_on_request = true;
+    const targeting::SolverOptions nave_solver = targeting::WithNaveGradients(options);
     Cell& cn = cells[kSixDofNave][column];
     cn = Optimise(six_nave, fitted.x, nave_solver, "6-DOF NAVE from 3-DOF, " + where);
     cn.nave_fallbacks = six_nave.counters().fallbacks;

@@ -85,8 +85,7 @@ titan::Result RunOptimisation(
     const bool nave = job.gradient_method == "nave";
     std::optional<targeting::NaveProblem> nave_problem;
     if (nave) nave_problem.emplace(problem, targeting::NaveOptionsFrom(options.gradients));
-    options.use_problem_gradients = nave;
-    options.problem_gradients_on_request = true;
+    if (nave) options = targeting::WithNaveGradients(std::move(options));
     const StoppableProblem stoppable(
         nave ? static_cast<const targeting::Problem&>(*nave_problem) : problem, *job.stop);
     options.progress = progress;

@@ -249,6 +249,10 @@ S& StateEntry(IterationState<S>& z, int i) {
   Vec3<S>* parts[] = {&z.r_f, &z.v_f, &z.v_bias, &z.r_bias, &z.v_go};
   return (*parts[i / 3])[i % 3];
 }
+template <typename S>
+const S& StateEntry(const IterationState<S>& z, int i) {
+  return StateEntry(const_cast<IterationState<S>&>(z), i);
+}
 
 // One iteration from state z: the next state and the law it solves for, or a stop (status
 // other than kConverged, which here means "the iteration completed"; next.r_f and next.v_f
@@ -605,9 +609,8 @@ void Keep(const SolveInputs<double>& in, const IterationState<double>& z,
   if (!record->valid) return;
   record->inputs = InputKey(in);
   record->speed_aim = in.speed_aim;
-  IterationState<double> copy = z;
   for (int i = 0; i < kIterationStateSize; ++i) {
-    record->fixed_point[static_cast<std::size_t>(i)] = StateEntry(copy, i);
+    record->fixed_point[static_cast<std::size_t>(i)] = StateEntry(z, i);
   }
   const Eigen::Vector3d* parts[] = {&d.lambda, &d.lambda_dot, &d.r_f, &d.v_f};
   for (int i = 0; i < 12; ++i) {
@@ -692,7 +695,7 @@ SteeringParameters Values(const TangentSteeringParameters& p) {
 
 }  // namespace
 
-IterationState<SteeringJet> ConstantState(IterationState<double> z) {
+IterationState<SteeringJet> ConstantState(const IterationState<double>& z) {
   IterationState<SteeringJet> out;
   for (int i = 0; i < kIterationStateSize; ++i) StateEntry(out, i) = StateEntry(z, i);
   return out;
@@ -797,13 +800,11 @@ TangentSteeringSolution SolveSteeringTangent(
     for (int i = 0; i < 3; ++i) {
       r.lambda[i].a = d.lambda[i];
       r.lambda_dot[i].a = d.lambda_dot[i];
-    }
-    r.k.a = d.k;
-    r.t_go.a = d.t_go;
-    for (int i = 0; i < 3; ++i) {
       r.r_f[i].a = d.r_f[i];
       r.v_f[i].a = d.v_f[i];
     }
+    r.k.a = d.k;
+    r.t_go.a = d.t_go;
   }
   return ToSolution<TangentSteeringSolution>(r, t, previous);
 }

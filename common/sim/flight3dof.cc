@@ -362,11 +362,10 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   double quaternion_gain_;
   bool ideal_load_relief_;
   double mission_epoch_angle_;
-  std::optional<OpenLoopRateJets> rate_jets_;
-  SeedActivity seed_activity_;  // when the pass's seeds can enter the derivatives  // the tangent
-                                // pass's rate schedule
-  double load_relief_start_;    // [s]
-  double load_relief_end_;      // [s]
+  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
+  SeedActivity seed_activity_;                 // when the pass's seeds can enter the derivatives
+  double load_relief_start_;                   // [s]
+  double load_relief_end_;                     // [s]
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
   double staging_threshold_ = 0.0;
   double heating_threshold_ = 0.0;

@@ -605,10 +605,9 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   const env::WindProfile* wind_;
   double quaternion_gain_;
   double epoch_angle_;
-  std::optional<OpenLoopRateJets> rate_jets_;
-  SeedActivity seed_activity_;   // when the pass's seeds can enter the derivatives  // the tangent
-                                 // pass's rate schedule
-  bool integral_reset_ = false;  // the last OnEvent zeroed the attitude integral
+  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
+  SeedActivity seed_activity_;                 // when the pass's seeds can enter the derivatives
+  bool integral_reset_ = false;                // the last OnEvent zeroed the attitude integral
   const gnc::AutopilotSchedule& autopilot_;
   std::vector<double> autopilot_breaks_;
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();

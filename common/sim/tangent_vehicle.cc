@@ -27,29 +27,26 @@ PolynomialCurve Curve(const math::Polynomial& poly, double x) {
   return {p, dp * du_dx, d2p * du_dx * du_dx};
 }
 
-template <class S>
-Eigen::Matrix<S, 3, 3> ParallelAxis(const Eigen::Matrix<S, 3, 1>& d) {
-  Eigen::Matrix<S, 3, 3> m = -(d * d.transpose());
-  const S n = d.squaredNorm();
-  for (int i = 0; i < 3; ++i) m(i, i) += n;
-  return m;
-}
-
-template <class S>
-Eigen::Matrix<S, 3, 3> ParallelAxisDerivative(const Eigen::Matrix<S, 3, 1>& d,
-                                              const Eigen::Matrix<S, 3, 1>& dd) {
-  Eigen::Matrix<S, 3, 3> m = -(dd * d.transpose()) - d * dd.transpose();
-  const S n = 2.0 * d.dot(dd);
-  for (int i = 0; i < 3; ++i) m(i, i) += n;
-  return m;
-}
-
 // The mass properties as functions of the mass alone: in a jet of one direction, d/dm (the
 // variational pass scales it by the mass's own jet, the chain rule of a function of one
 // variable, instead of carrying every direction through the combination).
 using MassJet = math::Jet<1>;
 using MassJet3 = Eigen::Matrix<MassJet, 3, 1>;
 using MassJetMatrix3 = Eigen::Matrix<MassJet, 3, 3>;
+
+MassJetMatrix3 ParallelAxis(const MassJet3& d) {
+  MassJetMatrix3 m = -(d * d.transpose());
+  const MassJet n = d.squaredNorm();
+  for (int i = 0; i < 3; ++i) m(i, i) += n;
+  return m;
+}
+
+MassJetMatrix3 ParallelAxisDerivative(const MassJet3& d, const MassJet3& dd) {
+  MassJetMatrix3 m = -(dd * d.transpose()) - d * dd.transpose();
+  const MassJet n = 2.0 * d.dot(dd);
+  for (int i = 0; i < 3; ++i) m(i, i) += n;
+  return m;
+}
 
 TangentScalar Scaled(const MassJet& f, const TangentScalar& mass) {
   return TangentScalar(f.a, f.v[0] * mass.v);
@@ -108,9 +105,8 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
     for (int i = 0; i < 3; ++i) own(i, i) = MassJet(dm * k2[i]);
     cg = c;
     inertia = i_t + table_mass * ParallelAxis(d1) + own + dm * ParallelAxis(d2);
-    d_inertia = di_t + ParallelAxis(d1) +
-                table_mass * ParallelAxisDerivative(d1, MassJet3(dc_t - dc)) +
-                dm * ParallelAxisDerivative(d2, MassJet3(-dc));
+    d_inertia = di_t + ParallelAxis(d1) + table_mass * ParallelAxisDerivative(d1, dc_t - dc) +
+                dm * ParallelAxisDerivative(d2, -dc);
   }
   TangentMassProperties out;
   for (int i = 0; i < 3; ++i) {

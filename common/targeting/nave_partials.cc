@@ -163,18 +163,19 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   out.jacobian = Eigen::MatrixXd::Constant(m, n, std::numeric_limits<double>::quiet_NaN());
   out.control_covered.assign(spec.controls.size(), false);
   out.constraint_covered.assign(spec.constraints.size(), false);
-  // Per covered control: its schedule seed (aim 0) or its aim kind (1..3); directions per pass.
-  std::vector<sim::OpenLoopSeed> seeds;
-  std::vector<int> aims;
-  std::vector<Eigen::Index> columns;
+  // Per covered control: its schedule seed (aim 0) or its aim kind (1..3), and its column.
+  struct Covered {
+    sim::OpenLoopSeed seed;
+    int aim = 0;
+    Eigen::Index column = 0;
+  };
+  std::vector<Covered> covered;
   for (Eigen::Index j = 0; j < n; ++j) {
     const ControlDefinition& c = spec.controls[static_cast<std::size_t>(j)];
     sim::OpenLoopSeed seed;
     const int aim = nave_options.stage0_only ? 0 : AimControl(c);
     if (aim != 0 || ScheduleParameter(c, &seed)) {
-      seeds.push_back(seed);
-      aims.push_back(aim);
-      columns.push_back(j);
+      covered.push_back({seed, aim, j});
       out.control_covered[static_cast<std::size_t>(j)] = true;
     }
   }
@@ -183,29 +184,14 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   // once guidance steers), so that the last pass's seeds act as late as they can: until they
   // do it follows the values alone (sim::SeedActivity). Each direction's derivatives are
   // computed apart from the others', so the order changes no partial.
-  {
-    std::vector<std::size_t> order(seeds.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const auto entry = [&](std::size_t i) {
-      return aims[i] != 0 ? std::numeric_limits<std::size_t>::max() : seeds[i].segment;
-    };
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return entry(a) < entry(b); });
-    std::vector<sim::OpenLoopSeed> s2;
-    std::vector<int> a2;
-    std::vector<Eigen::Index> c2;
-    for (std::size_t i : order) {
-      s2.push_back(seeds[i]);
-      a2.push_back(aims[i]);
-      c2.push_back(columns[i]);
-    }
-    seeds = std::move(s2);
-    aims = std::move(a2);
-    columns = std::move(c2);
-  }
+  const auto entry = [](const Covered& c) {
+    return c.aim != 0 ? std::numeric_limits<std::size_t>::max() : c.seed.segment;
+  };
+  std::stable_sort(covered.begin(), covered.end(),
+                   [&](const Covered& a, const Covered& b) { return entry(a) < entry(b); });
   out.jacobian_objective = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   const int passes =
-      std::max(1, static_cast<int>((seeds.size() + kTangentWidth - 1) / kTangentWidth));
+      std::max(1, static_cast<int>((covered.size() + kTangentWidth - 1) / kTangentWidth));
   out.passes = passes;
   const sim::FlightOptions options = WithControls(spec, problem.mission(), x, problem.options());
   std::vector<sim::TangentFlightResult> results(static_cast<std::size_t>(passes));
@@ -215,16 +201,16 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
       sim::TangentSeeds s;
       if (!nave_options.stage0_only) s.stop_after = "upper_stage_separation";
       for (std::size_t i = static_cast<std::size_t>(p) * kTangentWidth;
-           i < std::min(seeds.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
+           i < std::min(covered.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
         const int direction = static_cast<int>(i % kTangentWidth);
-        if (aims[i] == 1) {
+        if (covered[i].aim == 1) {
           s.stage1_aim_radius = direction;
-        } else if (aims[i] == 2) {
+        } else if (covered[i].aim == 2) {
           s.stage1_aim_radius_rate = direction;
-        } else if (aims[i] == 3) {
+        } else if (covered[i].aim == 3) {
           s.stage2_cutoff_true_anomaly = direction;
         } else {
-          sim::OpenLoopSeed seed = seeds[i];
+          sim::OpenLoopSeed seed = covered[i].seed;
           seed.direction = direction;
           s.open_loop.push_back(seed);
         }
@@ -262,17 +248,17 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
     const std::vector<TangentScalar> jets =
         ConstraintJets(spec, problem.mission(), results[static_cast<std::size_t>(p)]);
     for (std::size_t i = static_cast<std::size_t>(p) * kTangentWidth;
-         i < std::min(seeds.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
+         i < std::min(covered.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
       for (Eigen::Index r = 0; r < m; ++r) {
         if (!out.constraint_covered[static_cast<std::size_t>(r)]) continue;
-        out.jacobian(r, columns[i]) =
+        out.jacobian(r, covered[i].column) =
             jets[static_cast<std::size_t>(r)].v[static_cast<int>(i % kTangentWidth)];
       }
       if (complete) {
         // margin = cutoff mass - burnout mass; the mass at the end is the cutoff mass.
-        out.jacobian_objective[columns[i]] = results[static_cast<std::size_t>(p)]
-                                                 .x_end[sim::kMassIndex]
-                                                 .v[static_cast<int>(i % kTangentWidth)];
+        out.jacobian_objective[covered[i].column] = results[static_cast<std::size_t>(p)]
+                                                        .x_end[sim::kMassIndex]
+                                                        .v[static_cast<int>(i % kTangentWidth)];
       }
     }
   }

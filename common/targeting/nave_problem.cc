@@ -23,6 +23,12 @@ NaveProblem::NaveProblem(const TrajectoryProblem& inner, Options options)
   }
 }
 
+SolverOptions WithNaveGradients(SolverOptions options) {
+  options.use_problem_gradients = true;
+  options.problem_gradients_on_request = true;
+  return options;
+}
+
 NaveProblem::Options NaveOptionsFrom(const FiniteDifferenceOptions& gradients) {
   NaveProblem::Options o;
   o.fallback = gradients;

@@ -26,6 +26,7 @@
 
 #include "common/targeting/finite_differences.h"
 #include "common/targeting/problem.h"
+#include "common/targeting/solver.h"
 #include "common/targeting/trajectory_problem.h"
 
 namespace titan::targeting {
@@ -93,6 +94,11 @@ class NaveProblem final : public Problem {
   mutable std::atomic<int> fallbacks_{0};
   mutable std::atomic<int> fallback_evaluations_{0};
 };
+
+//! The solver options a NaveProblem is solved with: its derivatives (use_problem_gradients) on
+//! request, so that a point is valued first (by its passes, with passes_with_values) and its
+//! Jacobian then served from them.
+SolverOptions WithNaveGradients(SolverOptions options);
 
 //! Options that follow a solver's finite differences: `gradients` as the fallback, the passes on
 //! its executor, or without one (and with more than one thread) on threads started per call.

@@ -82,6 +82,7 @@ class Session {
   void Stop(Halt reason, const std::string& message);
   bool Poll();
   Entry* Value(const double* u);
+  std::string DerivativesProblem(const Entry& e) const;
   bool ComputeJacobian(Entry* e);
   bool Gradient(const double* u, Entry* e);
   void Classify(Entry* e) const;
@@ -172,6 +173,17 @@ bool Session::Better(const Entry& a, const Entry& b) {
   return a.worst_ratio < b.worst_ratio;
 }
 
+// What is wrong with the derivatives EvaluateWithGradients left in e ("" if nothing).
+constexpr const char* kNonFiniteDerivatives =
+    "EvaluateWithGradients returned non-finite derivatives";
+std::string Session::DerivativesProblem(const Entry& e) const {
+  if (e.d_objective.size() != n_ || e.d_constraints.rows() != m_ || e.d_constraints.cols() != n_) {
+    return "EvaluateWithGradients returned derivatives of the wrong size";
+  }
+  if (!e.d_objective.allFinite() || !e.d_constraints.allFinite()) return kNonFiniteDerivatives;
+  return "";
+}
+
 Entry* Session::Value(const double* u) {
   std::vector<double> key(u, u + n_);
   auto found = cache_.find(key);
@@ -187,11 +199,10 @@ Entry* Session::Value(const double* u) {
       ++evaluations_;
       if (!problem_.EvaluateWithGradients(e.x, &e.value, &e.d_objective, &e.d_constraints)) {
         why = "EvaluateWithGradients returned false";
-      } else if (e.d_objective.size() != n_ || e.d_constraints.rows() != m_ ||
-                 e.d_constraints.cols() != n_) {
-        why = "EvaluateWithGradients returned derivatives of the wrong size";
-      } else if (!e.d_objective.allFinite() || !e.d_constraints.allFinite()) {
-        if (e.value.ok) why = "EvaluateWithGradients returned non-finite derivatives";
+      } else {
+        why = DerivativesProblem(e);
+        // A failed evaluation's derivatives are unused: its own failure is reported.
+        if (!e.value.ok && why == kNonFiniteDerivatives) why.clear();
       }
       e.has_gradient = why.empty();
     } else {
@@ -230,11 +241,8 @@ bool Session::ComputeJacobian(Entry* e) {
         why = "EvaluateWithGradients returned false";
       } else if (!again.ok) {
         why = "the evaluation with derivatives failed: " + again.message;
-      } else if (e->d_objective.size() != n_ || e->d_constraints.rows() != m_ ||
-                 e->d_constraints.cols() != n_) {
-        why = "EvaluateWithGradients returned derivatives of the wrong size";
-      } else if (!e->d_objective.allFinite() || !e->d_constraints.allFinite()) {
-        why = "EvaluateWithGradients returned non-finite derivatives";
+      } else {
+        why = DerivativesProblem(*e);
       }
     } catch (const std::exception& ex) {
       why = std::string("EvaluateWithGradients threw: ") + ex.what();

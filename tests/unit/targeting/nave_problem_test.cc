@@ -138,9 +138,7 @@ TEST(NaveProblem, OptimisationFollowsTheCentralDifferenceOne) {
   o.gradients.scheme = FiniteDifferenceOptions::kCentral;
   const SolverSummary central = Solve(problem, problem.Seed(), o);
   const NaveProblem nave(problem, CentralFallback());
-  o.use_problem_gradients = true;
-  o.problem_gradients_on_request = true;
-  const SolverSummary with_nave = Solve(nave, problem.Seed(), o);
+  const SolverSummary with_nave = Solve(nave, problem.Seed(), WithNaveGradients(o));
   ASSERT_EQ(with_nave.iterations, central.iterations) << with_nave.BriefReport();
   EXPECT_NEAR(with_nave.at_x.objective, central.at_x.objective,
               1e-6 * std::abs(central.at_x.objective));
