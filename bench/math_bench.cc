@@ -91,4 +91,28 @@ void BM_Table3MonotoneCubic(benchmark::State& state) {
 }
 BENCHMARK(BM_Table3MonotoneCubic);
 
+void BM_Table3CubicHermite(benchmark::State& state) {
+  RunTable(state, MakeAeroTable(titan::math::GridInterpolation::kCubicHermite));
+}
+BENCHMARK(BM_Table3CubicHermite);
+
+// The value alone (GridTable::Value), as the flights read most tables.
+void RunTableValue(benchmark::State& state, const titan::math::Table3& table) {
+  double s = 0.0;
+  for (auto _ : state) {
+    s = s > 1.0 ? 0.0 : s + 1e-4;
+    benchmark::DoNotOptimize(table.Value({4.4 * s, -9.0 + 17.0 * s, 8.0 - 15.0 * s}));
+  }
+}
+
+void BM_Table3MonotoneCubicValue(benchmark::State& state) {
+  RunTableValue(state, MakeAeroTable(titan::math::GridInterpolation::kMonotoneCubic));
+}
+BENCHMARK(BM_Table3MonotoneCubicValue);
+
+void BM_Table3CubicHermiteValue(benchmark::State& state) {
+  RunTableValue(state, MakeAeroTable(titan::math::GridInterpolation::kCubicHermite));
+}
+BENCHMARK(BM_Table3CubicHermiteValue);
+
 }  // namespace

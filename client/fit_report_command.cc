@@ -1,8 +1,9 @@
 // titan-top fit-report: least-squares cubic-spline fits of a thrust/flow table and the paper's
 // Table 2 metrics (sum of squared errors, % of maximum deviation, % difference in area), then
 // those of every fit a mission makes at load time (its SRM splines and its mass-property
-// polynomials).
+// polynomials), and how far the interpolant of its aerodynamic tables is from sequential PCHIP.
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "common/mission/mission.h"
 #include "common/util/command_line.h"
 #include "common/util/data_paths.h"
+#include "common/vehicle/vehicle.h"
 
 namespace titan::client {
 
@@ -41,6 +43,31 @@ void FitColumn(const mission::CsvTable& table, const std::string& x_name, const 
     for (double k : knots) std::printf(" %.3f", k);
     std::cout << "\n\n";
   }
+}
+
+// The aerodynamic tables of two and three axes: how far their cubic Hermite cells are from the
+// sequential PCHIP of the same data.
+void PrintAeroInterpolants(const vehicle::Vehicle& v) {
+  std::cout << "Aerodynamic tables of two and three axes: cubic Hermite cells (the interpolant "
+               "flown) against sequential PCHIP of the same data, at t = 1/4, 1/2, 3/4 of each "
+               "axis inside every cell\n";
+  for (int c = 0; c < vehicle::kConfigurationCount; ++c) {
+    const auto configuration = static_cast<vehicle::Configuration>(c);
+    const vehicle::AerodynamicsModel& aero = v.model(configuration).aerodynamics;
+    for (int id = 0; id < vehicle::kAeroCoefficientCount; ++id) {
+      const vehicle::AeroCoefficientTable& table = aero.table(id);
+      const vehicle::InterpolantDifference d = table.DifferenceFromSequentialPchip();
+      if (d.points == 0) continue;
+      std::printf(
+          "  %-15s %-12s %6d points: largest |difference| %.3e (%.3e of the table's range "
+          "%.4g) at Mach %.3f, alpha %.2f deg, beta %.2f deg\n",
+          vehicle::ConfigurationName(configuration), vehicle::AeroCoefficientName(id), d.points,
+          d.largest, d.value_range > 0.0 ? d.largest / d.value_range : 0.0, d.value_range,
+          d.at[vehicle::kMach], d.at[vehicle::kAlpha] * 180.0 / M_PI,
+          d.at[vehicle::kBeta] * 180.0 / M_PI);
+    }
+  }
+  std::cout << "\n";
 }
 
 }  // namespace
@@ -105,6 +132,7 @@ int RunFitReport(int argc, const char* const* argv) {
     for (const auto& f : mission.fit_reports()) {
       std::cout << f.report.Format("Mission fit: " + f.label) << "\n";
     }
+    PrintAeroInterpolants(mission.vehicle());
   }
   return 0;
 }

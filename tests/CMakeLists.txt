@@ -18,6 +18,11 @@ add_test(NAME titan_top_help COMMAND titan-top --help)
 set_tests_properties(titan_top_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: titan-top")
 add_test(NAME titan_top_fit_report COMMAND titan-top fit-report)
 set_tests_properties(titan_top_fit_report PROPERTIES PASS_REGULAR_EXPRESSION "Sum of squared errors")
+# The aerodynamic tables' cubic Hermite cells stay within 1e-4 of sequential PCHIP (stage 0 normal
+# force: 9.4e-5 measured).
+add_test(NAME titan_top_fit_report_aero COMMAND titan-top fit-report)
+set_tests_properties(titan_top_fit_report_aero PROPERTIES PASS_REGULAR_EXPRESSION
+  "stage0 +c_normal +31104 points: largest \\|difference\\| [0-9.]+e-(0[5-9]|[1-9][0-9])")
 add_test(NAME titan_top_rejects_unknown_command COMMAND titan-top no-such-command)
 set_tests_properties(titan_top_rejects_unknown_command PROPERTIES WILL_FAIL TRUE)
 if(TITAN_BUILD_SERVICE)

@@ -82,14 +82,6 @@ S Norm(const Vec3<S>& v) {
   return sqrt(v.squaredNorm());
 }
 
-// Unit direction of the law at s seconds after the current time, where t_ref is K seconds after
-// it.
-template <typename S>
-Vec3<S> LawDirection(const Vec3<S>& lambda, const Vec3<S>& lambda_dot, const S& k, const S& s) {
-  const Vec3<S> u = lambda + lambda_dot * (s - k);
-  return u / Norm(u);
-}
-
 // Exact thrust integrals of the normalised law over [0, T]: velocity int a u ds and
 // displacement int (T - s) a u ds.
 template <typename S>
@@ -102,7 +94,10 @@ void ExactThrustIntegrals(const GaussLegendreRule& rule, double ve, const S& tau
   for (int i = 0; i < kQuadraturePoints; ++i) {
     const S s = half * (1.0 + rule.x[static_cast<std::size_t>(i)]);
     const S weight = half * rule.w[static_cast<std::size_t>(i)];
-    const Vec3<S> a = (ve / (tau - s)) * LawDirection(lambda, lambda_dot, k, s);
+    // The law's direction at s (t_ref is K seconds after the current time), unnormalised, and
+    // the acceleration ve / (tau - s) along it: one division by the norm for the vector.
+    const Vec3<S> u = lambda + lambda_dot * (s - k);
+    const Vec3<S> a = ((ve / (tau - s)) / Norm(u)) * u;
     v_thrust += weight * a;
     r_thrust += (weight * (t_go - s)) * a;
   }
@@ -137,12 +132,13 @@ void ExactThrustIntegrals(const GaussLegendreRule& rule, double ve, const double
     norm[i] = u0[i] * u0[i] + u1[i] * u1[i] + u2[i] * u2[i];
   }
   for (std::size_t i = 0; i < kNodes; ++i) norm[i] = std::sqrt(norm[i]);
-  // The thrust acceleration a = c u / |u|, times each weight: the terms of the two sums.
+  // The thrust acceleration a = (c / |u|) u, times each weight: the terms of the two sums.
   std::array<double, kNodes> v0, v1, v2, r0, r1, r2;
   for (std::size_t i = 0; i < kNodes; ++i) {
-    const double a0 = c[i] * (u0[i] / norm[i]);
-    const double a1 = c[i] * (u1[i] / norm[i]);
-    const double a2 = c[i] * (u2[i] / norm[i]);
+    const double scale = c[i] / norm[i];
+    const double a0 = scale * u0[i];
+    const double a1 = scale * u1[i];
+    const double a2 = scale * u2[i];
     v0[i] = w_v[i] * a0;
     v1[i] = w_v[i] * a1;
     v2[i] = w_v[i] * a2;
@@ -242,6 +238,7 @@ struct IterationState {
   Vec3<S> r_f, v_f, v_bias, r_bias, v_go;
 };
 inline constexpr int kIterationStateSize = 15;
+static_assert(std::tuple_size_v<decltype(SteeringParameters::solver_state)> == kIterationStateSize);
 
 // The entries of an iteration state, 0..kIterationStateSize-1 (r_f, v_f, v_bias, r_bias, v_go).
 template <typename S>
@@ -395,24 +392,30 @@ IterationOutcome<S> Iterate(const SolveInputs<S>& in, const IterationState<S>& z
 // branch is decided on values, so jets iterate exactly as doubles do and their derivatives are
 // those of the iteration as executed. *last_state (if not null) gets the state the converged
 // iteration started from (the fixed point within the tolerances).
+// start (if not null): the state to start from (a warm start) instead of the cold start.
 template <typename S>
 SolveOutcome<S> SolveCore(const SolveInputs<S>& in, const SteeringSolverOptions& options,
-                          IterationState<S>* last_state = nullptr) {
+                          IterationState<S>* last_state = nullptr,
+                          const IterationState<S>* start = nullptr) {
   const Eigen::Vector3d& n = in.aim.n;
-  // Cold start from the state alone: the cutoff position is first taken at the aim radius above
-  // the current position projected into the target plane, no bias.
-  const Vec3<S> r_in_plane = in.r0 - in.r0.dot(n.cast<S>()) * n.cast<S>();
-  if (!(Val(Norm(r_in_plane)) > 0.0)) return Stop(SolveStatus::kNoSolution, 0, in.r0, in.v0);
   IterationState<S> z;
-  z.r_f = in.aim.radius * (r_in_plane / Norm(r_in_plane));
-  z.v_f = in.v0;
-  z.v_bias = Vec3<S>::Zero();
-  z.r_bias = Vec3<S>::Zero();
-  z.v_go = Vec3<S>::Zero();
-  if (in.speed_aim) {
-    const Vec3<S> rhat = z.r_f / Norm(z.r_f);
-    const Vec3<S> dhat = n.cast<S>().cross(rhat);
-    z.v_go = in.horizontal_speed * dhat + in.aim.radius_rate * rhat - in.v0;
+  if (start != nullptr) {
+    z = *start;
+  } else {
+    // Cold start from the state alone: the cutoff position is first taken at the aim radius
+    // above the current position projected into the target plane, no bias.
+    const Vec3<S> r_in_plane = in.r0 - in.r0.dot(n.cast<S>()) * n.cast<S>();
+    if (!(Val(Norm(r_in_plane)) > 0.0)) return Stop(SolveStatus::kNoSolution, 0, in.r0, in.v0);
+    z.r_f = in.aim.radius * (r_in_plane / Norm(r_in_plane));
+    z.v_f = in.v0;
+    z.v_bias = Vec3<S>::Zero();
+    z.r_bias = Vec3<S>::Zero();
+    z.v_go = Vec3<S>::Zero();
+    if (in.speed_aim) {
+      const Vec3<S> rhat = z.r_f / Norm(z.r_f);
+      const Vec3<S> dhat = n.cast<S>().cross(rhat);
+      z.v_go = in.horizontal_speed * dhat + in.aim.radius_rate * rhat - in.v0;
+    }
   }
 
   bool propellant_limited = false;  // the last iterate needed more burn than available
@@ -525,7 +528,10 @@ void ValidateSteeringInputs(std::string_view caller, const StageAim& aim, double
   }
   if (previous.valid && !(previous.lambda_I.allFinite() && previous.lambda_dot_I.allFinite() &&
                           std::isfinite(previous.t_ref) && std::isfinite(previous.t_solve) &&
-                          std::isfinite(previous.t_go))) {
+                          std::isfinite(previous.t_go) &&
+                          (!previous.has_solver_state ||
+                           std::all_of(previous.solver_state.begin(), previous.solver_state.end(),
+                                       [](double v) { return std::isfinite(v); })))) {
     throw std::invalid_argument(who +
                                 "previous parameters are marked valid but a field is not "
                                 "finite");
@@ -658,9 +664,22 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
   const SolveInputs<double> in = MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau,
                                             burnout_time - t, mu, !burn_to_depletion);
   IterationState<double> fixed_point;
-  const SolveOutcome<double> r = SolveCore(in, options, &fixed_point);
+  IterationState<double> start;
+  const bool warm = options.warm_start && previous.valid && previous.has_solver_state;
+  if (warm) {
+    for (int i = 0; i < kIterationStateSize; ++i) {
+      StateEntry(start, i) = previous.solver_state[static_cast<std::size_t>(i)];
+    }
+  }
+  const SolveOutcome<double> r = SolveCore(in, options, &fixed_point, warm ? &start : nullptr);
   if (record != nullptr) Keep(in, fixed_point, r, record);
   SteeringSolution solution = ToSolution<SteeringSolution>(r, t, previous);
+  if (r.status == SolveStatus::kConverged) {
+    for (int i = 0; i < kIterationStateSize; ++i) {
+      solution.parameters.solver_state[static_cast<std::size_t>(i)] = StateEntry(fixed_point, i);
+    }
+    solution.parameters.has_solver_state = true;
+  }
   solution.predicted_p_I = r.r_f;
   solution.predicted_v_I = r.v_f;
   return solution;

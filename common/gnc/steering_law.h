@@ -28,9 +28,12 @@
 //    the bias between the linearised and the real thrust contribution, which is fed back;
 //  * speed aim: T follows from the rocket equation, L(T) = |v_go|; burn to depletion: T is the
 //    time to burnout and the downrange speed is whatever |v_go| = L(T) leaves.
-// The iteration is repeated to convergence from a start that depends on the state only, so the
-// converged parameters are a deterministic function of (t, p_I, v_I, performance, aim); the
-// previous parameters are returned unchanged when there is no solution this cycle.
+// The iteration is repeated to convergence. Its start is the fixed point of the previous
+// cycle's solve (SteeringParameters::solver_state, with SteeringSolverOptions::warm_start), or
+// without one a start that depends on the state only: the converged parameters are a
+// deterministic function of (t, p_I, v_I, performance, aim) and, within the convergence
+// tolerances, of the previous cycle's solve. The previous parameters are returned unchanged when
+// there is no solution this cycle.
 // Derivation, approximations and accuracy: docs/models.md ("Ascent guidance").
 
 #include <Eigen/Dense>
@@ -52,6 +55,12 @@ struct SteeringParameters {
   double t_solve = 0.0;  //!< [s] time of the state the parameters were solved from
   double t_go = 0.0;     //!< [s] predicted burn time remaining at t_solve
   bool valid = false;    //!< false until a solve has converged (no direction defined)
+  //! The state the converged solve's last iteration started from (its fixed point within the
+  //! tolerances: predicted cutoff position and velocity, the law's velocity and position
+  //! biases, the velocity to be gained; SI), from which the next solve with these parameters
+  //! as previous starts (SteeringSolverOptions::warm_start). Meaningful if has_solver_state.
+  std::array<double, 15> solver_state{};
+  bool has_solver_state = false;  //!< solver_state holds a converged solve's fixed point
 
   //! Predicted cutoff time t_solve + t_go [s].
   double CutoffTime() const { return t_solve + t_go; }
@@ -81,6 +90,9 @@ struct SteeringSolverOptions {
   //! [m/s] convergence: predicted radius-rate, speed and out-of-plane velocity miss, and the
   //! change of the predicted cutoff velocity between iterations, at most this; > 0 and finite.
   double velocity_tolerance = 1e-6;
+  //! Start from the previous parameters' solver_state when they have one (the previous cycle's
+  //! fixed point, a few iterations from this cycle's) instead of from the state alone.
+  bool warm_start = true;
 
   //! True if every field is valid; otherwise false with *why (if not null) naming the field.
   bool Validate(std::string* why) const;

@@ -409,6 +409,55 @@ template <int N, int A, bool kCubic>
   }
 }
 
+// The cubic Hermite cell (kCubicHermite): sum over the cell's corners and the derivative masks
+// of the node derivatives d[node * 2^N + mask] times the per-axis Hermite weights, axis A
+// outermost. node: flat index of the corner fixed so far; mask: the derivative bits so far.
+// A clamped axis has the weights of its end node (LocateInto).
+template <int N, int A>
+[[gnu::always_inline]] inline double CellValue(const double* d,
+                                               const std::array<std::size_t, N>& strides,
+                                               const std::array<AxisQuery, N>& q, std::size_t node,
+                                               std::size_t mask) {
+  if constexpr (A == N) {
+    return d[(node << N) + mask];
+  } else {
+    const AxisQuery& qa = q[A];
+    constexpr std::size_t kBit = std::size_t{1} << A;
+    const std::size_t n0 = node + qa.interval * strides[A];
+    const std::size_t n1 = n0 + strides[A];
+    return qa.w[0] * CellValue<N, A + 1>(d, strides, q, n0, mask) +
+           qa.w[1] * CellValue<N, A + 1>(d, strides, q, n0, mask | kBit) +
+           qa.w[2] * CellValue<N, A + 1>(d, strides, q, n1, mask) +
+           qa.w[3] * CellValue<N, A + 1>(d, strides, q, n1, mask | kBit);
+  }
+}
+
+// CellValue with the gradient: sets r.v and r.g[A..N-1].
+template <int N, int A>
+[[gnu::always_inline]] inline void CellDual(const double* d,
+                                            const std::array<std::size_t, N>& strides,
+                                            const std::array<AxisQuery, N>& q, std::size_t node,
+                                            std::size_t mask, Dual<N>& r) {
+  if constexpr (A == N) {
+    r.v = d[(node << N) + mask];
+  } else {
+    const AxisQuery& qa = q[A];
+    constexpr std::size_t kBit = std::size_t{1} << A;
+    const std::size_t n0 = node + qa.interval * strides[A];
+    const std::size_t n1 = n0 + strides[A];
+    std::array<Dual<N>, 4> s;  // (y0, d0, y1, d1) along axis A
+    CellDual<N, A + 1>(d, strides, q, n0, mask, s[0]);
+    CellDual<N, A + 1>(d, strides, q, n0, mask | kBit, s[1]);
+    CellDual<N, A + 1>(d, strides, q, n1, mask, s[2]);
+    CellDual<N, A + 1>(d, strides, q, n1, mask | kBit, s[3]);
+    r.v = Hermite(qa.w, s[0].v, s[1].v, s[2].v, s[3].v);
+    r.g[A] = Hermite(qa.dw, s[0].v, s[1].v, s[2].v, s[3].v);
+    for (std::size_t m = A + 1; m < N; ++m) {
+      r.g[m] = Hermite(qa.w, s[0].g[m], s[1].g[m], s[2].g[m], s[3].g[m]);
+    }
+  }
+}
+
 // Shortest round-trip text of a double, for messages.
 std::string Num(double v) {
   std::array<char, 32> buf{};
@@ -514,6 +563,31 @@ GridTable<N>::GridTable(std::string name, std::array<std::vector<double>, N> axe
                                   " (node [" + node + "]) is not finite (" + Num(values_[f]) + ")");
     }
   }
+  if (method_ == GridInterpolation::kCubicHermite) {
+    // The node derivatives: mask 0 the values; a mask's derivative is D_k (MonotoneSlopes along
+    // axis k, its lowest bit) of the derivative of the mask without that bit, computed before it.
+    constexpr std::size_t kPer = std::size_t{1} << N;
+    const std::size_t nodes = values_.size();
+    node_derivatives_.assign(nodes * kPer, 0.0);
+    for (std::size_t f = 0; f < nodes; ++f) node_derivatives_[f * kPer] = values_[f];
+    std::vector<double> line;
+    for (std::size_t mask = 1; mask < kPer; ++mask) {
+      std::size_t k = 0;
+      while (((mask >> k) & 1U) == 0) ++k;
+      const std::size_t from = mask & (mask - 1);  // without bit k
+      const std::size_t n = axes_[k].size();
+      const std::size_t stride = strides_[k];
+      line.resize(n);
+      for (std::size_t f = 0; f < nodes; ++f) {
+        if ((f / stride) % n != 0) continue;  // one pass per line, from its first node
+        for (std::size_t j = 0; j < n; ++j)
+          line[j] = node_derivatives_[(f + j * stride) * kPer + from];
+        const std::vector<double> slopes = MonotoneSlopes(axes_[k], line);
+        for (std::size_t j = 0; j < n; ++j)
+          node_derivatives_[(f + j * stride) * kPer + mask] = slopes[j];
+      }
+    }
+  }
   if (method_ == GridInterpolation::kMonotoneCubic) {
     // Node slopes along the last axis depend on the data only: one MonotoneSlopes per line.
     const std::size_t n = axes_[N - 1].size();
@@ -530,7 +604,10 @@ template <int N>
 template <bool kGradient>
 void GridTable<N>::LocateInto(const std::array<double, N>& point,
                               std::array<GridAxisQuery, N>& q) const {
-  const bool cubic = method_ == GridInterpolation::kMonotoneCubic;
+  const bool cubic = method_ != GridInterpolation::kLinear;
+  // The cubic Hermite cell needs on every axis only the interval's weights, as sequential PCHIP
+  // on its last axis.
+  const bool cell = method_ == GridInterpolation::kCubicHermite;
   for (std::size_t k = 0; k < N; ++k) {
     const std::vector<double>& x = axes_[k];
     double xq = point[k];
@@ -547,7 +624,17 @@ void GridTable<N>::LocateInto(const std::array<double, N>& point,
       xq = std::clamp(xq, x.front(), x.back());
       clamped = true;
     }
-    LocateOnAxis<kGradient>(x, index_[k], xq, clamped, cubic, k == 0, k == N - 1, q[k]);
+    LocateOnAxis<kGradient>(x, index_[k], xq, clamped, cubic, k == 0, cell || k == N - 1, q[k]);
+    if (cell && q[k].fixed) {
+      // The cell's sum takes every axis alike: clamped onto an end node, the Hermite weights of
+      // the end interval there, (1, 0, 0, 0) or (0, 0, 1, 0), and no derivative.
+      const bool low = q[k].node == 0;
+      q[k].fixed = false;
+      q[k].interval = low ? 0 : x.size() - 2;
+      q[k].w = low ? std::array<double, 4>{1.0, 0.0, 0.0, 0.0}
+                   : std::array<double, 4>{0.0, 0.0, 1.0, 0.0};
+      if constexpr (kGradient) q[k].dw = {0.0, 0.0, 0.0, 0.0};
+    }
   }
 }
 
@@ -556,7 +643,9 @@ GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
   std::array<AxisQuery, N> q;  // filled by LocateInto
   LocateInto<true>(point, q);
   Dual<N> r;  // Reduce over axes 0..N-1 sets the value and every gradient component
-  if (method_ == GridInterpolation::kMonotoneCubic) {
+  if (method_ == GridInterpolation::kCubicHermite) {
+    CellDual<N, 0>(node_derivatives_.data(), strides_, q, 0, 0, r);
+  } else if (method_ == GridInterpolation::kMonotoneCubic) {
     Reduce<N, 0, true>(axes_, values_.data(), slopes_.data(), strides_, q, 0, r);
   } else {
     Reduce<N, 0, false>(axes_, values_.data(), slopes_.data(), strides_, q, 0, r);
@@ -578,6 +667,9 @@ double GridTable<N>::Value(const std::array<double, N>& point) const {
 
 template <int N>
 double GridTable<N>::ValueAt(const GridLocation<N>& location) const {
+  if (method_ == GridInterpolation::kCubicHermite) {
+    return CellValue<N, 0>(node_derivatives_.data(), strides_, location.axis, 0, 0);
+  }
   if (method_ == GridInterpolation::kMonotoneCubic) {
     return ReduceValue<N, 0, true>(axes_, values_.data(), slopes_.data(), strides_, location.axis,
                                    0);

@@ -23,6 +23,19 @@
 // at zero (side force against sideslip at beta = 0), are smooth and handled exactly.
 // A clamped coordinate (OutOfGrid::kClamp, outside the range) has gradient component zero.
 //
+// Cubic Hermite (kCubicHermite) is the curve-fit form of the same data: at construction every
+// node gets the derivatives of the interpolant, the PCHIP node slopes along each axis and, for
+// the mixed derivatives, the PCHIP slopes along the earlier axis of the slopes along the later
+// (d2f/dx0dx1 = D_0 D_1 f, D_k the MonotoneSlopes of the grid lines along axis k, the last axis
+// applied first, as above). A query evaluates the tensor-product cubic Hermite polynomial of its
+// cell from the 2^N derivatives at each of the cell's corners: no slope rule at query time, so
+// its cost does not grow with the stencil and its gradient is the polynomial's. On every grid
+// line (all coordinates but one at nodes) it is the 1-D PCHIP of the data along that line, so
+// it keeps their monotonicity along grid lines, and it is exact on multilinear data; inside a
+// cell it differs from sequential PCHIP (docs/models.md gives by how much for the bundled
+// aerodynamic tables). The node derivatives are shared by the cells that meet at the node, so
+// the interpolant is C1 everywhere.
+//
 // The table is unit-agnostic: the value carries the unit of `values`, axis k the unit of
 // axes[k] (SI inside titan::core, e.g. angles in rad), and gradient[k] is value unit per axis-k
 // unit.
@@ -99,6 +112,9 @@ enum class GridInterpolation {
   //! tensor product of 1-D PCHIP, last axis first; continuous, C1 along axis 0, and C1 along
   //! the other axes except where intermediate lines cross (see the file comment)
   kMonotoneCubic,
+  //! tensor-product cubic Hermite on each cell from node derivatives fitted once to the data
+  //! (see the file comment); C1 everywhere, 1-D PCHIP along every grid line
+  kCubicHermite,
 };
 
 //! What a GridTable does with a query coordinate outside its axis range.
@@ -125,7 +141,8 @@ class GridTable {
   //! (i0, ..., i{N-1}) is values[sum_k ik * stride_k]; all finite. axis_names label the axes
   //! in error messages (an empty name falls back to the axis index). Throws
   //! std::invalid_argument naming the table, the axis, the index and the rule broken. Monotone
-  //! cubic tables also store the last-axis node slopes (memory twice the values).
+  //! cubic tables also store the last-axis node slopes (memory twice the values), cubic Hermite
+  //! tables the 2^N node derivatives (memory 2^N times the values).
   GridTable(std::string name, std::array<std::vector<double>, N> axes, std::vector<double> values,
             GridInterpolation method = GridInterpolation::kMonotoneCubic,
             OutOfGrid policy = OutOfGrid::kClamp, std::array<std::string, N> axis_names = {});
@@ -177,9 +194,12 @@ class GridTable {
   std::array<std::string, N> axis_names_;
   std::array<std::size_t, N> strides_{};  //!< flat-index step per axis [-]
   std::array<GridAxisIndex, N> index_;    //!< per axis: interval lengths and search index
-  //! Cubic only: PCHIP node slopes along the last axis, laid out like values_
+  //! Monotone cubic only: PCHIP node slopes along the last axis, laid out like values_
   //! [value unit / last-axis unit].
   std::vector<double> slopes_;
+  //! Cubic Hermite only: per node (in values_'s order) its 2^N derivatives, entry
+  //! node * 2^N + mask the derivative along the axes k with bit k set in mask (mask 0 the value).
+  std::vector<double> node_derivatives_;
 };
 
 using Table1 = GridTable<1>;

@@ -1,5 +1,6 @@
 #include "common/vehicle/aero_coefficient_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -35,6 +36,47 @@ void Scatter(const std::vector<int>& axes, const double* gradient, AeroValue& ou
         break;
     }
   }
+}
+
+// DifferenceFromSequentialPchip for an N-axis table.
+template <int N>
+InterpolantDifference CompareCells(const math::GridTable<N>& table, const std::vector<int>& axes) {
+  const math::GridTable<N> pchip(table.name(), table.axes(), table.values(),
+                                 math::GridInterpolation::kMonotoneCubic, table.policy());
+  InterpolantDifference out;
+  const auto [lo, hi] = std::minmax_element(table.values().begin(), table.values().end());
+  out.value_range = *hi - *lo;
+  std::array<std::size_t, N> cells{};
+  std::size_t cell_count = 1;
+  for (std::size_t k = 0; k < N; ++k) {
+    cells[k] = table.axis(static_cast<int>(k)).size() - 1;
+    cell_count *= cells[k];
+  }
+  constexpr std::array<double, 3> kFractions = {0.25, 0.5, 0.75};
+  std::size_t samples = 1;
+  for (int k = 0; k < N; ++k) samples *= kFractions.size();
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    for (std::size_t s = 0; s < samples; ++s) {
+      std::array<double, N> p{};
+      std::size_t cc = c, ss = s;
+      for (std::size_t k = N; k-- > 0;) {
+        const std::vector<double>& x = table.axis(static_cast<int>(k));
+        const std::size_t i = cc % cells[k];
+        const double t = kFractions[ss % kFractions.size()];
+        cc /= cells[k];
+        ss /= kFractions.size();
+        p[k] = x[i] + t * (x[i + 1] - x[i]);
+      }
+      const double difference = std::abs(table.Value(p) - pchip.Value(p));
+      ++out.points;
+      if (difference > out.largest) {
+        out.largest = difference;
+        out.at = {};
+        for (std::size_t k = 0; k < N; ++k) out.at[static_cast<std::size_t>(axes[k])] = p[k];
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -73,7 +115,10 @@ AeroCoefficientTable::AeroCoefficientTable(std::string name, std::vector<int> ax
       throw std::invalid_argument(prefix + "axes must be distinct, in the order mach, alpha, beta");
     }
   }
-  const auto method = math::GridInterpolation::kMonotoneCubic;
+  // One axis: PCHIP. Two or three: the cubic Hermite cells fitted to the same node slopes
+  // (PCHIP along every grid line, C1, no slope rule at query time; grid_table.h).
+  const auto method = axes_.size() == 1 ? math::GridInterpolation::kMonotoneCubic
+                                        : math::GridInterpolation::kCubicHermite;
   const auto policy = math::OutOfGrid::kClamp;
   switch (axes_.size()) {
     case 1:
@@ -154,6 +199,17 @@ double AeroCoefficientTable::ValueAt(const AeroLocation& location) const {
       return table2_->ValueAt(location.two);
     default:
       return table3_->ValueAt(location.three);
+  }
+}
+
+InterpolantDifference AeroCoefficientTable::DifferenceFromSequentialPchip() const {
+  switch (axes_.size()) {
+    case 2:
+      return CompareCells(*table2_, axes_);
+    case 3:
+      return CompareCells(*table3_, axes_);
+    default:
+      return {};
   }
 }
 

@@ -35,6 +35,15 @@ struct AeroLocation {
   math::GridLocation<3> three;
 };
 
+//! How far a table's interpolant is from sequential PCHIP of the same data
+//! (AeroCoefficientTable::DifferenceFromSequentialPchip).
+struct InterpolantDifference {
+  int points = 0;              //!< points compared: 3^N per cell, at t = 1/4, 1/2, 3/4 of each axis
+  double largest = 0.0;        //!< largest |difference| there [the coefficient's unit]
+  double value_range = 0.0;    //!< max - min of the table's node values [the coefficient's unit]
+  std::array<double, 3> at{};  //!< (mach, alpha [rad], beta [rad]) of the largest (axes used)
+};
+
 //! A coefficient depending on a subset of the axes; immutable, allocation-free queries.
 class AeroCoefficientTable {
  public:
@@ -59,6 +68,10 @@ class AeroCoefficientTable {
   double ValueAt(const AeroLocation& location) const;
   //! True if both are tables (not constants) over the same axes with the same grid.
   bool SameGrid(const AeroCoefficientTable& other) const;
+  //! Over the inside of every cell, how far this table's interpolant (the cubic Hermite cells
+  //! of two and three axes) is from the sequential PCHIP of the same data; zero points for a
+  //! constant or a one-axis table (PCHIP itself).
+  InterpolantDifference DifferenceFromSequentialPchip() const;
 
   const std::string& name() const { return name_; }
   //! The axes it depends on (empty for a constant).

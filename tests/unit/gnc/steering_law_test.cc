@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -457,15 +458,55 @@ TEST(SolveSteeringTest, StageOneBurnToDepletionConverges) {
   EXPECT_GT(vf.norm(), c.v.norm() + l - kG0 * s.parameters.t_go);
 }
 
-TEST(SolveSteeringTest, IsAFunctionOfTheStateNotOfThePreviousParameters) {
-  // The iteration starts from the state alone, so a different (valid) previous solution gives
-  // bit-identical parameters: the solve is a deterministic function of the state.
+TEST(SolveSteeringTest, WithoutASolverStateIsAFunctionOfTheStateAlone) {
+  // Previous parameters without a solver state (or warm starts off): the iteration starts from
+  // the state alone, so a different (valid) previous solution gives bit-identical parameters.
+  SteeringSolverOptions cold_only;
+  cold_only.warm_start = false;
   for (const Case& c : {StageTwoCase(), StageOneCase()}) {
     const SteeringSolution cold = Solve(c);
-    const SteeringSolution warm = Solve(c, SomeValidParameters());
     ASSERT_EQ(cold.status, SolveStatus::kConverged);
-    ExpectSameParameters(cold.parameters, warm.parameters);
-    EXPECT_EQ(cold.iterations, warm.iterations);
+    ASSERT_TRUE(cold.parameters.has_solver_state);
+    const SteeringSolution other = Solve(c, SomeValidParameters());
+    ExpectSameParameters(cold.parameters, other.parameters);
+    EXPECT_EQ(cold.iterations, other.iterations);
+    const SteeringSolution off = Solve(c, cold.parameters, cold_only);
+    ExpectSameParameters(cold.parameters, off.parameters);
+    EXPECT_EQ(cold.iterations, off.iterations);
+  }
+}
+
+// The next guidance cycle, one second on (the state flown on the law of this cycle's solve,
+// Euler steps of 10 ms with point-mass gravity): started from this cycle's fixed point, the
+// solve converges to the cold start's answer within the convergence tolerances, in fewer
+// iterations.
+TEST(SolveSteeringTest, WarmStartFromThePreviousCycleMeetsTheColdStartInFewerIterations) {
+  for (const Case& first : {StageTwoCase(), StageOneCase()}) {
+    const SteeringSolution s0 = Solve(first);
+    ASSERT_EQ(s0.status, SolveStatus::kConverged);
+    Case next = first;
+    for (int k = 0; k < 100; ++k) {
+      const double dt = 0.01;
+      const Eigen::Vector3d u = ThrustDirection(s0.parameters, next.t);
+      const Eigen::Vector3d a = (next.performance.thrust / next.performance.mass) * u -
+                                (kMu / std::pow(next.p.norm(), 3)) * next.p;
+      next.p += next.v * dt;
+      next.v += a * dt;
+      next.performance.mass -= next.performance.mass_flow * dt;
+      next.t += dt;
+    }
+    const SteeringSolution cold = Solve(next);
+    const SteeringSolution warm = Solve(next, s0.parameters);
+    ASSERT_EQ(cold.status, SolveStatus::kConverged);
+    ASSERT_EQ(warm.status, SolveStatus::kConverged);
+    EXPECT_LT(warm.iterations, cold.iterations);
+    EXPECT_LT((warm.parameters.lambda_I - cold.parameters.lambda_I).norm(), 1e-7);
+    EXPECT_LT((warm.parameters.lambda_dot_I - cold.parameters.lambda_dot_I).norm(), 1e-9);
+    EXPECT_NEAR(warm.parameters.t_go, cold.parameters.t_go, 1e-5);
+    EXPECT_LT((warm.predicted_p_I - cold.predicted_p_I).norm(), 1e-2);
+    EXPECT_LT((warm.predicted_v_I - cold.predicted_v_I).norm(), 1e-5);
+    std::printf("[ measure ] %s: %d iterations from a cold start, %d from the previous cycle\n",
+                first.burn_to_depletion ? "stage I" : "stage II", cold.iterations, warm.iterations);
   }
 }
 
@@ -591,6 +632,10 @@ TEST(SolveSteeringTest, RejectsInvalidInputsNamingThem) {
   EXPECT_THAT(message(c), HasSubstr("leaves no mass"));
   SteeringParameters broken = SomeValidParameters();
   broken.t_go = kNaN;
+  EXPECT_THAT(message(good, broken), HasSubstr("previous parameters are marked valid"));
+  broken = SomeValidParameters();
+  broken.has_solver_state = true;
+  broken.solver_state[4] = kNaN;
   EXPECT_THAT(message(good, broken), HasSubstr("previous parameters are marked valid"));
   SteeringSolverOptions options;
   options.max_iterations = 0;

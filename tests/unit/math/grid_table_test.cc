@@ -20,6 +20,7 @@ using testing::HasSubstr;
 
 constexpr GridInterpolation kLinear = GridInterpolation::kLinear;
 constexpr GridInterpolation kCubic = GridInterpolation::kMonotoneCubic;
+constexpr GridInterpolation kHermite = GridInterpolation::kCubicHermite;
 
 // Message of the std::invalid_argument thrown by building a table (empty if none is thrown).
 template <int N>
@@ -184,7 +185,7 @@ TEST(GridTableValidation, ValidTableBuildsAndKeepsItsData) {
 
 TEST(GridTableOutOfGrid, ClampUsesTheEdgeValueAndZeroesThatGradientComponent) {
   std::mt19937 rng(11);
-  for (GridInterpolation method : {kLinear, kCubic}) {
+  for (GridInterpolation method : {kLinear, kCubic, kHermite}) {
     const Table2 t("CA", {RandomAxis(rng, 5, 0.0), RandomAxis(rng, 4, -1.0)},
                    RandomValues(rng, 20, 0), method);
     const double x_hi = t.axis(0).back();
@@ -294,7 +295,7 @@ TEST(GridTableExactness, ReproducesNodeValues) {
   const std::array<std::vector<double>, 3> axes{RandomAxis(rng, 4, 0.0), RandomAxis(rng, 3, 1.0),
                                                 RandomAxis(rng, 5, -2.0)};
   const std::vector<double> v = RandomValues(rng, 60, 0);
-  for (GridInterpolation method : {kLinear, kCubic}) {
+  for (GridInterpolation method : {kLinear, kCubic, kHermite}) {
     const Table3 t("C", axes, v, method);
     for (std::size_t i = 0; i < 4; ++i) {
       for (std::size_t j = 0; j < 3; ++j) {
@@ -336,7 +337,7 @@ TEST(GridTableExactness, ReproducesMultilinearFunctions) {
       for (double z : axes3[2]) v3.push_back(f3(x, y, z));
     }
   }
-  for (GridInterpolation method : {kLinear, kCubic}) {
+  for (GridInterpolation method : {kLinear, kCubic, kHermite}) {
     const Table2 t2("bilinear", axes2, v2, method);
     const Table3 t3("trilinear", axes3, v3, method);
     for (int n = 0; n < 500; ++n) {
@@ -553,7 +554,7 @@ void CheckGradientAgainstCentralDifferences(unsigned seed, std::array<std::size_
     double magnitude = 1.0;
     for (double value : v) magnitude = std::max(magnitude, std::abs(value));
     const double delta = 1e-8 * magnitude;
-    for (GridInterpolation method : {kLinear, kCubic}) {
+    for (GridInterpolation method : {kLinear, kCubic, kHermite}) {
       const GridTable<N> t("fd", axes, v, method);
       int checks = 0;
       int skipped = 0;
@@ -620,7 +621,7 @@ void CheckContinuityAcrossKnots(unsigned seed, std::array<std::size_t, N> sizes)
   }
   for (int kind = 0; kind < 3; ++kind) {
     const std::vector<double> v = RandomValues(rng, count, kind);
-    for (GridInterpolation method : {kLinear, kCubic}) {
+    for (GridInterpolation method : {kLinear, kCubic, kHermite}) {
       const GridTable<N> t("cont", axes, v, method);
       int kinks = 0;
       for (std::size_t k = 0; k < N; ++k) {
@@ -638,6 +639,7 @@ void CheckContinuityAcrossKnots(unsigned seed, std::array<std::size_t, N> sizes)
                 kinks += std::abs(a.gradient[m] - b.gradient[m]) > 1e-6;
                 continue;
               }
+              // (The cubic Hermite cell is C1 everywhere: no exception.)
               if (method == kCubic && kind == 1 && m > 0) continue;
               ASSERT_NEAR(a.gradient[m], b.gradient[m], 1e-11)
                   << "N=" << N << " kind=" << kind << " knot " << j << " of axis " << k
@@ -802,6 +804,71 @@ TEST(GridTableGradient, DerivativeFromAboveAtKinks3D) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Cubic Hermite cells
+
+// In one dimension the cubic Hermite cell is PCHIP: the same node slopes and the same weights,
+// summed in the same order, so bit for bit the monotone-cubic table, value and slope.
+TEST(GridTableCubicHermite, OneDimensionIsMonotoneCubicBitForBit) {
+  std::mt19937 rng(201);
+  for (int kind = 0; kind < 3; ++kind) {
+    const std::vector<double> x = RandomAxis(rng, 9, -1.0);
+    const std::vector<double> v = RandomValues(rng, x.size(), kind);
+    const Table1 hermite("h", {x}, v, kHermite);
+    const Table1 pchip("p", {x}, v, kCubic);
+    for (int n = 0; n < 300; ++n) {
+      const double q = Uniform(rng, x.front() - 0.5, x.back() + 0.5);
+      const auto a = hermite.Evaluate({q});
+      const auto b = pchip.Evaluate({q});
+      ASSERT_EQ(a.value, b.value) << "kind " << kind << " x " << q;
+      ASSERT_EQ(a.gradient[0], b.gradient[0]) << "kind " << kind << " x " << q;
+    }
+  }
+}
+
+// On every grid line of a 3-D table (two coordinates at nodes, the third anywhere) the cubic
+// Hermite cell is the 1-D PCHIP of the data along that line, value and slope along it; the
+// slopes across the line are the PCHIP slopes across it interpolated along it. Off the lines it
+// is a different interpolant from sequential PCHIP (the check at the end can see that).
+TEST(GridTableCubicHermite, EqualsWholeLinePchipOnEveryGridLine) {
+  std::mt19937 rng(203);
+  const std::array<std::size_t, 3> sizes{5, 4, 6};
+  std::array<std::vector<double>, 3> axes;
+  for (std::size_t k = 0; k < 3; ++k) axes[k] = RandomAxis(rng, sizes[k], Uniform(rng, -1, 1));
+  const std::array<std::size_t, 3> strides{sizes[1] * sizes[2], sizes[2], 1};
+  for (int kind = 0; kind < 3; ++kind) {
+    const std::vector<double> v = RandomValues(rng, sizes[0] * sizes[1] * sizes[2], kind);
+    const Table3 hermite("h", axes, v, kHermite);
+    const Table3 pchip("p", axes, v, kCubic);
+    double largest_difference_off_lines = 0.0;
+    for (int n = 0; n < 600; ++n) {
+      const std::size_t free = static_cast<std::size_t>(n) % 3;
+      std::array<std::size_t, 3> node{};
+      std::array<double, 3> p{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        node[k] = static_cast<std::size_t>(rng()) % sizes[k];
+        p[k] = axes[k][node[k]];
+      }
+      p[free] = Uniform(rng, axes[free].front(), axes[free].back());
+      std::vector<double> line;
+      for (std::size_t j = 0; j < sizes[free]; ++j) {
+        std::size_t f = 0;
+        for (std::size_t k = 0; k < 3; ++k) f += (k == free ? j : node[k]) * strides[k];
+        line.push_back(v[f]);
+      }
+      const ValueSlope expected = WholeLine(axes[free], line, p[free]);
+      const auto r = hermite.Evaluate(p);
+      ASSERT_NEAR(r.value, expected.value, 1e-13) << "kind " << kind << " axis " << free;
+      ASSERT_NEAR(r.gradient[free], expected.slope, 1e-12) << "kind " << kind << " axis " << free;
+      std::array<double, 3> off;
+      for (std::size_t k = 0; k < 3; ++k) off[k] = Uniform(rng, axes[k].front(), axes[k].back());
+      largest_difference_off_lines =
+          std::max(largest_difference_off_lines, std::abs(hermite.Value(off) - pchip.Value(off)));
+    }
+    EXPECT_GT(largest_difference_off_lines, 1e-6) << "kind " << kind;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Value path and shared locations
 
 // Value, and ValueAt of a location found by another table on the same grid, equal Evaluate's
@@ -845,18 +912,22 @@ void CheckValuePath(unsigned seed, std::array<std::size_t, N> sizes, GridInterpo
 }
 
 TEST(GridTableValuePath, EqualsEvaluateValueExactly1D) {
+  CheckValuePath<1>(104, {7}, kHermite);
   CheckValuePath<1>(101, {7}, kCubic);
   CheckValuePath<1>(102, {2}, kCubic);
   CheckValuePath<1>(103, {6}, kLinear);
 }
 
 TEST(GridTableValuePath, EqualsEvaluateValueExactly2D) {
+  CheckValuePath<2>(110, {5, 6}, kHermite);
   CheckValuePath<2>(107, {5, 6}, kCubic);
   CheckValuePath<2>(108, {3, 2}, kCubic);
   CheckValuePath<2>(109, {4, 5}, kLinear);
 }
 
 TEST(GridTableValuePath, EqualsEvaluateValueExactly3D) {
+  CheckValuePath<3>(116, {6, 4, 5}, kHermite);
+  CheckValuePath<3>(117, {2, 3, 4}, kHermite);
   CheckValuePath<3>(113, {6, 4, 5}, kCubic);
   CheckValuePath<3>(114, {2, 3, 4}, kCubic);
   CheckValuePath<3>(115, {4, 3, 5}, kLinear);

@@ -126,9 +126,14 @@ TEST(NaveProblem, RejectsInvalidFallbackOptions) {
 }
 
 // The optimiser with NAVE partials takes the steps it takes with central differences: after
-// five iterations of the 3-DOF calm problem the margins agree to 1e-6 relative (the central
-// differences' own error at steps of 1e-6 of each scale is of that order), with a fraction of
-// the trajectories.
+// five iterations of the 3-DOF calm problem the margins agree to 1e-7 relative, with a fraction
+// of the trajectories. The central differences take steps of 1e-3 of each scale: their error is
+// the flight's noise (about 1e-8 kg in the margin, from the event locator's and the guidance's
+// tolerances) divided by the step plus the truncation error, and five SQP iterations carry it
+// on. Measured: 2230.16799 kg with NAVE; with central differences 2230.16802 kg at steps of
+// 1e-3 and 2230.16799 kg at 3e-3 (truncation takes over at 1e-2: 2230.569 kg), but anywhere
+// from 2230.161 to 2230.194 kg at steps of 1e-4 to 3e-7 (the noise over the step). Partials
+// with errors of 1e-3, as forward differences at 1e-6 have, end at 2230.089 kg.
 TEST(NaveProblem, OptimisationFollowsTheCentralDifferenceOne) {
   const auto wind = Wind("calm");
   const TargetingSpec spec = LoadTargetingSpec(Titan4());
@@ -136,19 +141,20 @@ TEST(NaveProblem, OptimisationFollowsTheCentralDifferenceOne) {
   SolverOptions o;
   o.max_iterations = 5;
   o.gradients.scheme = FiniteDifferenceOptions::kCentral;
+  o.gradients.relative_step = 1e-3;
   const SolverSummary central = Solve(problem, problem.Seed(), o);
   const NaveProblem nave(problem, CentralFallback());
   const SolverSummary with_nave = Solve(nave, problem.Seed(), WithNaveGradients(o));
   ASSERT_EQ(with_nave.iterations, central.iterations) << with_nave.BriefReport();
   EXPECT_NEAR(with_nave.at_x.objective, central.at_x.objective,
-              1e-6 * std::abs(central.at_x.objective));
+              1e-7 * std::abs(central.at_x.objective));
   EXPECT_EQ(nave.counters().fallbacks, 0);
   // Derivatives at every iterate but the last (the iteration limit stops there without them).
   EXPECT_EQ(nave.counters().gradients, with_nave.iterations);
   EXPECT_LT(with_nave.evaluations, central.evaluations);
   std::printf(
-      "[ measure ] 3-DOF calm, 5 iterations: margin %.6f kg (NAVE) against %.6f kg (central), "
-      "%d against %d evaluations\n",
+      "[ measure ] 3-DOF calm, 5 iterations: margin %.6f kg (NAVE) against %.6f kg (central, "
+      "steps of 1e-3), %d against %d evaluations\n",
       with_nave.at_x.objective, central.at_x.objective, with_nave.evaluations, central.evaluations);
 }
 
