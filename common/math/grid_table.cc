@@ -640,8 +640,20 @@ void GridTable<N>::LocateInto(const std::array<double, N>& point,
 
 template <int N>
 GridResult<N> GridTable<N>::Evaluate(const std::array<double, N>& point) const {
-  std::array<AxisQuery, N> q;  // filled by LocateInto
-  LocateInto<true>(point, q);
+  GridLocation<N> location;  // filled by LocateWithGradient
+  LocateWithGradient(point, location);
+  return EvaluateAt(location);
+}
+
+template <int N>
+void GridTable<N>::LocateWithGradient(const std::array<double, N>& point,
+                                      GridLocation<N>& location) const {
+  LocateInto<true>(point, location.axis);
+}
+
+template <int N>
+GridResult<N> GridTable<N>::EvaluateAt(const GridLocation<N>& location) const {
+  const std::array<AxisQuery, N>& q = location.axis;
   Dual<N> r;  // Reduce over axes 0..N-1 sets the value and every gradient component
   if (method_ == GridInterpolation::kCubicHermite) {
     CellDual<N, 0>(node_derivatives_.data(), strides_, q, 0, 0, r);

@@ -160,6 +160,11 @@ class GridTable {
   //! The value at a location found by Locate of this table or of a table with SameGrid(*this)
   //! (a location from another grid gives a meaningless value); bit for bit Evaluate's value.
   double ValueAt(const GridLocation<N>& location) const;
+  //! Locate with the weights of the gradient as well, for EvaluateAt.
+  void LocateWithGradient(const std::array<double, N>& point, GridLocation<N>& location) const;
+  //! Value and gradient at a location found by LocateWithGradient of this table or of a table
+  //! with SameGrid(*this); bit for bit Evaluate.
+  GridResult<N> EvaluateAt(const GridLocation<N>& location) const;
   //! True if other has the same axes (coordinates equal), interpolation and out-of-range
   //! policy, so that their locations are interchangeable.
   bool SameGrid(const GridTable& other) const {

@@ -137,26 +137,50 @@ AeroCoefficientTable::AeroCoefficientTable(std::string name, std::vector<int> ax
 }
 
 AeroValue AeroCoefficientTable::Evaluate(double mach, double alpha, double beta) const {
-  AeroValue out;
+  AeroLocation location;  // filled by LocateWithGradient
+  LocateWithGradient(mach, alpha, beta, location);
+  return EvaluateAt(location);
+}
+
+void AeroCoefficientTable::LocateWithGradient(double mach, double alpha, double beta,
+                                              AeroLocation& location) const {
   const double point[3] = {mach, alpha, beta};
+  switch (axes_.size()) {
+    case 0:
+      break;
+    case 1:
+      table1_->LocateWithGradient({point[axes_[0]]}, location.one);
+      break;
+    case 2:
+      table2_->LocateWithGradient({point[axes_[0]], point[axes_[1]]}, location.two);
+      break;
+    default:
+      table3_->LocateWithGradient({point[axes_[0]], point[axes_[1]], point[axes_[2]]},
+                                  location.three);
+      break;
+  }
+}
+
+AeroValue AeroCoefficientTable::EvaluateAt(const AeroLocation& location) const {
+  AeroValue out;
   switch (axes_.size()) {
     case 0:
       out.value = constant_;
       break;
     case 1: {
-      const auto r = table1_->Evaluate({point[axes_[0]]});
+      const auto r = table1_->EvaluateAt(location.one);
       out.value = r.value;
       Scatter(axes_, r.gradient.data(), out);
       break;
     }
     case 2: {
-      const auto r = table2_->Evaluate({point[axes_[0]], point[axes_[1]]});
+      const auto r = table2_->EvaluateAt(location.two);
       out.value = r.value;
       Scatter(axes_, r.gradient.data(), out);
       break;
     }
     default: {
-      const auto r = table3_->Evaluate({point[axes_[0]], point[axes_[1]], point[axes_[2]]});
+      const auto r = table3_->EvaluateAt(location.three);
       out.value = r.value;
       Scatter(axes_, r.gradient.data(), out);
       break;

@@ -66,6 +66,11 @@ class AeroCoefficientTable {
   void Locate(double mach, double alpha, double beta, AeroLocation& location) const;
   //! The value at a location from Locate of this table or of a table with SameGrid(*this).
   double ValueAt(const AeroLocation& location) const;
+  //! Locate with the weights of the partials as well, for EvaluateAt.
+  void LocateWithGradient(double mach, double alpha, double beta, AeroLocation& location) const;
+  //! Value and partials at a location from LocateWithGradient of this table or of a table with
+  //! SameGrid(*this); bit for bit Evaluate.
+  AeroValue EvaluateAt(const AeroLocation& location) const;
   //! True if both are tables (not constants) over the same axes with the same grid.
   bool SameGrid(const AeroCoefficientTable& other) const;
   //! Over the inside of every cell, how far this table's interpolant (the cubic Hermite cells

@@ -65,28 +65,36 @@ AerodynamicsModel::AerodynamicsModel(std::string name, const AeroReference& refe
 }
 
 AeroCoefficients AerodynamicsModel::Evaluate(double mach, double alpha, double beta) const {
-  AeroCoefficients c = EvaluateLoads(mach, alpha, beta);
-  c.x_cp_normal = tables_[kCpNormal].Evaluate(mach, alpha, beta);
-  c.x_cp_side = tables_[kCpSide].Evaluate(mach, alpha, beta);
-  return c;
+  return Partials(kAeroCoefficientCount, mach, alpha, beta);
 }
 
 AeroCoefficients AerodynamicsModel::EvaluateForces(double mach, double alpha, double beta) const {
-  AeroCoefficients c;
-  c.axial = tables_[kAxialForce].Evaluate(mach, alpha, beta);
-  c.side = tables_[kSideForce].Evaluate(mach, alpha, beta);
-  c.normal = tables_[kNormalForce].Evaluate(mach, alpha, beta);
-  return c;
+  return Partials(kRollMoment, mach, alpha, beta);
 }
 
 AeroCoefficients AerodynamicsModel::EvaluateLoads(double mach, double alpha, double beta) const {
+  return Partials(kCpNormal, mach, alpha, beta);
+}
+
+AeroCoefficients AerodynamicsModel::Partials(int count, double mach, double alpha,
+                                             double beta) const {
+  std::array<AeroLocation, kAeroCoefficientCount> location;  // filled where located
+  std::array<AeroValue, kAeroCoefficientCount> value{};
+  for (int k = 0; k < count; ++k) {
+    const auto& table = tables_[static_cast<std::size_t>(k)];
+    const int j = location_of_[static_cast<std::size_t>(k)];
+    if (j == k) table.LocateWithGradient(mach, alpha, beta, location[static_cast<std::size_t>(k)]);
+    value[static_cast<std::size_t>(k)] = table.EvaluateAt(location[static_cast<std::size_t>(j)]);
+  }
   AeroCoefficients c;
-  c.axial = tables_[kAxialForce].Evaluate(mach, alpha, beta);
-  c.side = tables_[kSideForce].Evaluate(mach, alpha, beta);
-  c.normal = tables_[kNormalForce].Evaluate(mach, alpha, beta);
-  c.roll = tables_[kRollMoment].Evaluate(mach, alpha, beta);
-  c.pitch = tables_[kPitchMoment].Evaluate(mach, alpha, beta);
-  c.yaw = tables_[kYawMoment].Evaluate(mach, alpha, beta);
+  c.axial = value[kAxialForce];
+  c.side = value[kSideForce];
+  c.normal = value[kNormalForce];
+  c.roll = value[kRollMoment];
+  c.pitch = value[kPitchMoment];
+  c.yaw = value[kYawMoment];
+  c.x_cp_normal = value[kCpNormal];
+  c.x_cp_side = value[kCpSide];
   return c;
 }
 

@@ -109,6 +109,9 @@ class AerodynamicsModel {
  private:
   // Values of the coefficients with id below count, partials zero.
   AeroCoefficients Values(int count, double mach, double alpha, double beta) const;
+  // Values and partials of the coefficients with id below count (the others zero), tables on
+  // the same grid sharing the location of the query.
+  AeroCoefficients Partials(int count, double mach, double alpha, double beta) const;
 
   std::string name_;
   AeroReference reference_;

@@ -218,6 +218,15 @@ TEST(AerodynamicsModel, ValuePathsEqualTheFullEvaluationExactly) {
           EXPECT_EQ(loads[id].value, id < kCpNormal ? want : 0.0) << where;
           EXPECT_EQ(forces[id].value, id < kRollMoment ? want : 0.0) << where;
           EXPECT_EQ(model.table(id).Value(mach, a, b), want) << where;
+          // The partials from a location shared by the tables on one grid are each table's own.
+          const AeroValue own = model.table(id).Evaluate(mach, a, b);
+          EXPECT_EQ(full[id].value, own.value) << where;
+          EXPECT_EQ(full[id].d_mach, own.d_mach) << where;
+          EXPECT_EQ(full[id].d_alpha, own.d_alpha) << where;
+          EXPECT_EQ(full[id].d_beta, own.d_beta) << where;
+          const AeroCoefficients force_partials = model.EvaluateForces(mach, a, b);
+          EXPECT_EQ(force_partials[id].d_alpha, id < kRollMoment ? own.d_alpha : 0.0) << where;
+          EXPECT_EQ(force_partials[id].d_beta, id < kRollMoment ? own.d_beta : 0.0) << where;
           // EvaluateLoads: the force and moment coefficients with their partials, bit for bit.
           const bool read = id < kCpNormal;
           EXPECT_EQ(with_partials[id].value, read ? want : 0.0) << where;
