@@ -377,25 +377,45 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     Eigen::Matrix3d lateral_of = Eigen::Matrix3d::Zero();
     lateral_of(1, 2) = -1.0 / m;
     lateral_of(2, 1) = 1.0 / m;
-    // The algebraic loop: c depends on w'(c) and n(c). Newton on the unclamped model converges
-    // in two or three iterations (the model is nearly linear in c); then the limits apply.
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int it = 0; it < 6; ++it) {
-      const ThrustLoads th = ThrustAt(engines, mp.cg_B, c, false);
-      const Eigen::Vector3d wdot = inertia_llt.solve(base_moment + th.moment_B);
-      const Eigen::Vector3d n = lateral(aero.force_B + th.force_B);
+    // The algebraic loop: c depends on w'(c) and n(c). The residual r(c) = c - law(c) of the
+    // unclamped model, with the loads of the engines at c.
+    const auto residual_of = [&](const Eigen::Vector3d& c, const ThrustLoads& loads) {
+      const Eigen::Vector3d wdot = inertia_llt.solve(base_moment + loads.moment_B);
+      const Eigen::Vector3d n = lateral(aero.force_B + loads.force_B);
       const Eigen::Vector3d law = Ka.cwiseProduct(error) + Ke.cwiseProduct(attitude_integral) -
                                   Kr.cwiseProduct(rate_error) - Kw.cwiseProduct(wdot) -
                                   Kn.cwiseProduct(n + Ki.cwiseProduct(xi3));
-      const Eigen::Vector3d residual = c - law;
-      const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
-                                Kw.asDiagonal() * math::LltSolve3(inertia_llt, th.d_moment_dc) +
-                                Kn.asDiagonal() * lateral_of * th.d_force_dc;
-      const Eigen::Vector3d step = math::PartialPivLuSolve3(J, residual);
-      c -= step;
-      if (step.lpNorm<Eigen::Infinity>() < 1e-14) break;
+      return Eigen::Vector3d(c - law);
+    };
+    const auto jacobian_of = [&](const ThrustLoads& loads) {
+      return Eigen::Matrix3d(Eigen::Matrix3d::Identity() +
+                             Kw.asDiagonal() * math::LltSolve3(inertia_llt, loads.d_moment_dc) +
+                             Kn.asDiagonal() * lateral_of * loads.d_force_dc);
+    };
+    // The model is nearly linear in c: one Newton step from c = 0 mostly lands on the root to
+    // rounding (measured over the bundled flights: the next step was below 1e-16 in nine
+    // evaluations of ten, below 1e-7 in all). So the first step is checked by a chord step with
+    // the same Jacobian from the loads at its end, which the clamped final loads serve when no
+    // deflection is limited: below 1e-14 the step's end is the root (the chord step is the
+    // remaining error to first order). Otherwise Newton goes on from there until its step is
+    // below 1e-14 (quadratic: a step below 1e-9 was followed by one below 1e-16). Then the
+    // limits apply.
+    const ThrustLoads th0 = ThrustAt(engines, mp.cg_B, Eigen::Vector3d::Zero(), false);
+    const Eigen::Matrix3d J0 = jacobian_of(th0);
+    Eigen::Vector3d c = -math::PartialPivLuSolve3(J0, residual_of(Eigen::Vector3d::Zero(), th0));
+    ThrustLoads th = ThrustAt(engines, mp.cg_B, c, true, false);  // clamped, no Jacobians
+    const Eigen::Vector3d r1 =
+        residual_of(c, th.limited ? ThrustAt(engines, mp.cg_B, c, false, false) : th);
+    if (!(math::PartialPivLuSolve3(J0, r1).lpNorm<Eigen::Infinity>() < 1e-14)) {
+      for (int it = 1; it < 6; ++it) {
+        const ThrustLoads loads = ThrustAt(engines, mp.cg_B, c, false);
+        const Eigen::Vector3d step =
+            math::PartialPivLuSolve3(jacobian_of(loads), residual_of(c, loads));
+        c -= step;
+        if (step.lpNorm<Eigen::Infinity>() < 1e-14) break;
+      }
+      th = ThrustAt(engines, mp.cg_B, c, true, false);  // no Jacobians needed
     }
-    const ThrustLoads th = ThrustAt(engines, mp.cg_B, c, true, false);  // no Jacobians needed
     e.control = c;
     if (rate_jets_) RememberControl(t, x, c);
     e.max_deflection = th.max_deflection;
