@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -17,7 +18,8 @@ constexpr int kCorrectionCount = AtmosphereFit::kDegree - 3;  // terms of (1 - x
 constexpr int kSamplesPerBand = 160;      // Chebyshev points per band for the least squares
 constexpr double kMaxBandWidth = 6000.0;  // longer layers are cut into equal sub-bands [m]
 constexpr double kSlopeOffset = 1.0e-6;   // one-sided slope probe inside a band [m]
-constexpr double kCheckStep = 2.5;        // Report() grid spacing [m]
+constexpr double kCheckStep = 2.5;        // Report() grid spacing below 86 km [m]
+constexpr double kUpperCheckStep = 25.0;  // Report() grid spacing from 86 km to 1000 km [m]
 
 static_assert(kCorrectionCount >= 1, "degree must be at least 4");
 
@@ -126,6 +128,11 @@ AtmosphereFit::AtmosphereFit(const StandardAtmosphere1976& exact) : exact_(exact
     for (int k = 1; k < parts; ++k) edges_.push_back(joins[i] + width * k / parts);
     edges_.push_back(joins[i + 1]);
   }
+  // Above 86 km the bands are the intervals of the standard's Table I (1 to 25 km), on each of
+  // which the upper part's ln p and M are single cubic pieces and T one closed-form branch.
+  for (double h : exact_.UpperTableAltitudes()) {
+    if (h > edges_.back()) edges_.push_back(h);
+  }
 
   // Chebyshev points of the first kind on [-1, 1] (never the band ends).
   std::vector<double> x(kSamplesPerBand);
@@ -144,13 +151,14 @@ AtmosphereFit::AtmosphereFit(const StandardAtmosphere1976& exact) : exact_(exact
     const double half = 0.5 * (hi - lo);
     band.inv_half = 1.0 / half;
 
-    // Exact end values (shared by both neighbours of an interior join; at 86 km the limit from
-    // below) and one-sided exact slopes from inside the band.
+    // Exact end values (shared by both neighbours of an interior join; at 86 km, where the
+    // standard's two parts meet, the band below takes the limit from below) and one-sided exact
+    // slopes from inside the band.
     const AtmosphereState in_lo = exact_.Evaluate(lo + kSlopeOffset);
     const AtmosphereState in_hi = exact_.Evaluate(hi - kSlopeOffset);
     const AtmosphereState at_lo = exact_.Evaluate(lo);
     AtmosphereState at_hi = exact_.Evaluate(hi);
-    if (i + 1 == band_count) {
+    if (hi == StandardAtmosphere1976::kLayeredTopAltitude) {
       at_hi = in_hi;
       at_hi.temperature += kSlopeOffset * in_hi.dtemperature_dh;
       at_hi.pressure += kSlopeOffset * in_hi.dpressure_dh;
@@ -191,9 +199,12 @@ AtmosphereFit::AtmosphereFit(const StandardAtmosphere1976& exact) : exact_(exact
     bands_.push_back(band);
   }
 
-  const auto buckets = static_cast<std::size_t>(std::ceil(
-      (StandardAtmosphere1976::kLayeredTopAltitude - StandardAtmosphere1976::kMinAltitude) /
-      kLookupStep));
+  static_assert(std::numeric_limits<unsigned char>::max() >= 127);
+  if (bands_.size() > std::numeric_limits<unsigned char>::max()) {
+    throw std::logic_error("AtmosphereFit: more bands than the band index holds");
+  }
+  const auto buckets = static_cast<std::size_t>(
+      std::ceil((edges_.back() - StandardAtmosphere1976::kMinAltitude) / kLookupStep));
   for (std::size_t k = 0; k < buckets; ++k) {
     const double bucket_lo = StandardAtmosphere1976::kMinAltitude + kLookupStep * k;
     std::size_t i = 0;
@@ -242,19 +253,16 @@ const AtmosphereFit::Band& AtmosphereFit::BandOf(double altitude) const {
 
 AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
   CheckAltitude(altitude);
-  if (altitude >= StandardAtmosphere1976::kLayeredTopAltitude) return exact_.Evaluate(altitude);
+  if (altitude >= StandardAtmosphere1976::kTableTopAltitude) return exact_.Evaluate(altitude);
   return EvaluateBand(BandOf(altitude), altitude);
 }
 
 double AtmosphereFit::DensityCurvature(double altitude) const {
   CheckAltitude(altitude);
-  if (altitude >= StandardAtmosphere1976::kLayeredTopAltitude) {
-    constexpr double kStep = 1.0;  // [m]
-    return (exact_.Evaluate(altitude + kStep).ddensity_dh -
-            exact_.Evaluate(std::max(altitude - kStep, StandardAtmosphere1976::kLayeredTopAltitude))
-                .ddensity_dh) /
-           (altitude + kStep -
-            std::max(altitude - kStep, StandardAtmosphere1976::kLayeredTopAltitude));
+  if (altitude >= StandardAtmosphere1976::kTableTopAltitude) {
+    // The exponential tail: rho'' = rho'^2 / rho exactly.
+    const AtmosphereState s = exact_.Evaluate(altitude);
+    return s.ddensity_dh * s.ddensity_dh / s.density;
   }
   const Band& band = BandOf(altitude);
   const double x = (altitude - band.mid) * band.inv_half;
@@ -270,27 +278,41 @@ double AtmosphereFit::DensityCurvature(double altitude) const {
   return std::exp(value) * (d2 + d1 * d1);
 }
 
-AtmosphereFitReport AtmosphereFit::Report() const {
+AtmosphereFitReport AtmosphereFit::Report(double min_altitude, double max_altitude) const {
   AtmosphereFitReport report;
-  const double start = StandardAtmosphere1976::kMinAltitude + 0.5 * kCheckStep;
-  const double stop = StandardAtmosphere1976::kLayeredTopAltitude - 0.5 * kCheckStep;
-  const auto count = static_cast<std::size_t>(std::floor((stop - start) / kCheckStep)) + 1;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double h = start + kCheckStep * static_cast<double>(k);
-    const AtmosphereState f = Evaluate(h);
-    const AtmosphereState e = exact_.Evaluate(h);
-    Accumulate(report.temperature, h, f.temperature, e.temperature, f.dtemperature_dh,
-               e.dtemperature_dh);
-    Accumulate(report.pressure, h, f.pressure, e.pressure, f.dpressure_dh, e.dpressure_dh);
-    Accumulate(report.density, h, f.density, e.density, f.ddensity_dh, e.ddensity_dh);
-    Accumulate(report.speed_of_sound, h, f.speed_of_sound, e.speed_of_sound, f.dspeed_of_sound_dh,
-               e.dspeed_of_sound_dh);
-    if (k == 0) report.check_min_altitude = h;
-    report.check_max_altitude = h;
+  report.check_min_altitude = std::numeric_limits<double>::infinity();
+  report.check_max_altitude = -report.check_min_altitude;
+  // Two grids, 2.5 m below 86 km and 25 m above, each offset by half a step from its ends.
+  const std::array<std::array<double, 3>, 2> grids = {
+      {{StandardAtmosphere1976::kMinAltitude, StandardAtmosphere1976::kLayeredTopAltitude,
+        kCheckStep},
+       {StandardAtmosphere1976::kLayeredTopAltitude, StandardAtmosphere1976::kTableTopAltitude,
+        kUpperCheckStep}}};
+  for (const auto& [lo, hi, step] : grids) {
+    const double start = lo + 0.5 * step;
+    const double stop = hi - 0.5 * step;
+    const auto count = static_cast<std::size_t>(std::floor((stop - start) / step)) + 1;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double h = start + step * static_cast<double>(k);
+      if (h < min_altitude || h > max_altitude) continue;
+      const AtmosphereState f = Evaluate(h);
+      const AtmosphereState e = exact_.Evaluate(h);
+      Accumulate(report.temperature, h, f.temperature, e.temperature, f.dtemperature_dh,
+                 e.dtemperature_dh);
+      Accumulate(report.pressure, h, f.pressure, e.pressure, f.dpressure_dh, e.dpressure_dh);
+      Accumulate(report.density, h, f.density, e.density, f.ddensity_dh, e.ddensity_dh);
+      Accumulate(report.speed_of_sound, h, f.speed_of_sound, e.speed_of_sound, f.dspeed_of_sound_dh,
+                 e.dspeed_of_sound_dh);
+      report.check_min_altitude = std::min(report.check_min_altitude, h);
+      report.check_max_altitude = std::max(report.check_max_altitude, h);
+      ++report.check_points;
+    }
   }
-  report.check_points = count;
 
   for (std::size_t i = 1; i < bands_.size(); ++i) {
+    // At 86 km the standard's two parts meet with a step of their own (T 5e-7 relative), which
+    // each side reproduces.
+    if (edges_[i] == StandardAtmosphere1976::kLayeredTopAltitude) continue;
     const AtmosphereState left = EvaluateBand(bands_[i - 1], edges_[i]);
     const AtmosphereState right = EvaluateBand(bands_[i], edges_[i]);
     report.max_join_relative_jump = std::max(

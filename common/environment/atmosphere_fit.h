@@ -15,8 +15,11 @@
 // the exact value), C1 where the exact model is C1 (ln p everywhere; all quantities at sub-band
 // joins), and reproduces the exact model's own slope breaks at layer bases.
 //
-// At and above 86 km the fit hands over to the exact model's upper-atmosphere part (already a
-// cheap table interpolation), so the fit covers the same -5 km .. 1000 km+ range.
+// From 86 km to 1000 km the bands are the intervals of the standard's Table I (1 to 25 km wide),
+// on each of which the exact upper part is one cubic piece of ln p and of M and one branch of the
+// closed-form T, fitted the same way (86 bands; at 86 km, where the standard's two parts meet,
+// each side takes its own part's value). At and above 1000 km the fit hands over to the exact
+// model's exponential tail, so it covers the same -5 km .. 1000 km+ range.
 
 #include <Eigen/Dense>
 #include <array>
@@ -37,14 +40,15 @@ struct FitError {
 
 //! Accuracy of an AtmosphereFit against its exact model.
 struct AtmosphereFitReport {
-  FitError temperature;                 //!< kinetic temperature T
-  FitError pressure;                    //!< p
-  FitError density;                     //!< rho
-  FitError speed_of_sound;              //!< a
-  double max_join_relative_jump = 0.0;  //!< max relative value jump of T, p, rho, a at joins [-]
-  double check_min_altitude = 0.0;      //!< first check point [m]
-  double check_max_altitude = 0.0;      //!< last check point [m]
-  std::size_t check_points = 0;         //!< number of check points [-]
+  FitError temperature;     //!< kinetic temperature T
+  FitError pressure;        //!< p
+  FitError density;         //!< rho
+  FitError speed_of_sound;  //!< a
+  //! max relative value jump of T, p, rho, a at the joins (but 86 km) [-]
+  double max_join_relative_jump = 0.0;
+  double check_min_altitude = 0.0;  //!< first check point [m]
+  double check_max_altitude = 0.0;  //!< last check point [m]
+  std::size_t check_points = 0;     //!< number of check points [-]
 };
 
 //! Piecewise-polynomial fit of StandardAtmosphere1976. Immutable after construction; Evaluate is
@@ -62,17 +66,19 @@ class AtmosphereFit {
   AtmosphereState Evaluate(double altitude) const;
 
   //! d^2(rho)/dh^2 [kg/m^5] of the fit at geometric altitude [m] (the altitude derivative of
-  //! Evaluate's ddensity_dh, for the variational equations): from the polynomials below 86 km;
-  //! above, a central difference of the exact model's ddensity_dh over +-1 m. Same input rules
-  //! as Evaluate.
+  //! Evaluate's ddensity_dh, for the variational equations): from the polynomials below
+  //! 1000 km; above, rho'^2 / rho of the exponential tail. Same input rules as Evaluate.
   double DensityCurvature(double altitude) const;
 
-  //! Errors against the exact model on a uniform 2.5 m grid from -4998.75 m to 85998.75 m (none
-  //! of it on a fitting point), and the value jumps at the band joins. Costs about 36 000
-  //! evaluations of both models.
-  AtmosphereFitReport Report() const;
+  //! Errors against the exact model on a uniform 2.5 m grid from -4998.75 m to 85998.75 m and a
+  //! 25 m grid from 86012.5 m to 999987.5 m (none of it on a fitting point), the points within
+  //! [min_altitude, max_altitude] [m], and the value jumps at every band join but 86 km (where
+  //! the standard's two parts meet with a step of their own). Costs about
+  //! 73 000 evaluations of both models over the whole range.
+  AtmosphereFitReport Report(double min_altitude = StandardAtmosphere1976::kMinAltitude,
+                             double max_altitude = StandardAtmosphere1976::kTableTopAltitude) const;
 
-  //! Band joins, from -5000 m to 86000 m [m].
+  //! Band joins, from -5000 m to 1000 km [m].
   const std::vector<double>& BandEdges() const { return edges_; }
 
  private:

@@ -78,6 +78,9 @@ class StandardAtmosphere1976 {
   //! values with the closed-form layer equations.
   double BaseTemperature(int layer) const;
   double BasePressure(int layer) const;
+  //! The Table I altitudes from 86 km to 1000 km [m]: between two of them the upper part's ln p
+  //! and M are single cubic pieces.
+  const std::vector<double>& UpperTableAltitudes() const { return upper_altitude_; }
 
  private:
   AtmosphereState EvaluateLayered(double altitude) const;

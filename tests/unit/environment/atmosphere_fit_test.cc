@@ -36,9 +36,33 @@ constexpr double kSpeedOfSoundBound = 1e-8;
 constexpr double kTemperatureBound = 5e-6;
 constexpr double kLogSlopeBound = 1e-10;            // [1/m], p, rho, a
 constexpr double kTemperatureLogSlopeBound = 3e-8;  // [1/m]
+// From 86 km to 1000 km (achieved: p 3.1e-13; rho and T 1.1e-6, a 5.6e-7, all in the 109-110 km
+// band, where T's elliptical branch steepens towards its end at 110.9 km; elsewhere every
+// quantity within 5e-10; slopes rho 8.3e-9, T 8.5e-9, a 4.2e-9 per m, there too).
+constexpr double kUpperPressureBound = 1e-10;
+constexpr double kUpperBound = 3e-6;               // rho, T, a
+constexpr double kUpperLogSlopeBound = 3e-8;       // [1/m], rho, T, a
+constexpr double kUpperAwayFrom110KmBound = 1e-9;  // every quantity, 120 km to 1000 km
+
+TEST(AtmosphereFit, ReportMeetsStatedBoundsAbove86Km) {
+  const AtmosphereFitReport r = Fit().Report(StandardAtmosphere1976::kLayeredTopAltitude);
+  EXPECT_LT(r.pressure.max_relative_error, kUpperPressureBound);
+  EXPECT_LT(r.pressure.max_log_slope_error, kLogSlopeBound);
+  for (const FitError* e : {&r.density, &r.temperature, &r.speed_of_sound}) {
+    EXPECT_LT(e->max_relative_error, kUpperBound);
+    EXPECT_LT(e->max_log_slope_error, kUpperLogSlopeBound);
+  }
+  EXPECT_GT(r.density.max_relative_error, 1e-13);  // not vacuous
+  const AtmosphereFitReport high = Fit().Report(120000.0);
+  for (const FitError* e :
+       {&high.pressure, &high.density, &high.temperature, &high.speed_of_sound}) {
+    EXPECT_LT(e->max_relative_error, kUpperAwayFrom110KmBound);
+  }
+}
 
 TEST(AtmosphereFit, ReportMeetsStatedBounds) {
-  const AtmosphereFitReport r = Fit().Report();
+  const AtmosphereFitReport r = Fit().Report(StandardAtmosphere1976::kMinAltitude,
+                                             StandardAtmosphere1976::kLayeredTopAltitude);
   EXPECT_LT(r.pressure.max_relative_error, kPressureBound);
   EXPECT_LT(r.density.max_relative_error, kDensityBound);
   EXPECT_LT(r.speed_of_sound.max_relative_error, kSpeedOfSoundBound);
@@ -60,8 +84,11 @@ TEST(AtmosphereFit, ReportMeetsStatedBounds) {
 TEST(AtmosphereFit, ReportGridCoversTheFittedRange) {
   const AtmosphereFitReport r = Fit().Report();
   EXPECT_DOUBLE_EQ(r.check_min_altitude, -4998.75);
-  EXPECT_DOUBLE_EQ(r.check_max_altitude, 85998.75);
-  EXPECT_EQ(r.check_points, 36400u);
+  EXPECT_DOUBLE_EQ(r.check_max_altitude, 999987.5);
+  EXPECT_EQ(r.check_points, 36400u + 36560u);  // 2.5 m below 86 km, 25 m above
+  const AtmosphereFitReport low = Fit().Report(-6000.0, 86000.0);
+  EXPECT_DOUBLE_EQ(low.check_max_altitude, 85998.75);
+  EXPECT_EQ(low.check_points, 36400u);
 }
 
 // The report's maximum is an upper bound of the error at other points too: 5000 pseudo-random
@@ -72,7 +99,8 @@ TEST(AtmosphereFit, RandomAltitudesStayWithinReportedError) {
   unsigned state = 20240601u;
   for (int i = 0; i < 5000; ++i) {
     state = state * 1664525u + 1013904223u;
-    const double h = -5000.0 + 91000.0 * (state / 4294967296.0);
+    const double h = i % 2 == 0 ? -5000.0 + 91000.0 * (state / 4294967296.0)
+                                : 86000.0 + 914000.0 * (state / 4294967296.0);
     const AtmosphereState f = Fit().Evaluate(h);
     const AtmosphereState e = exact.Evaluate(h);
     ASSERT_LE(Relative(f.pressure, e.pressure), 1.1 * r.pressure.max_relative_error) << h;
@@ -105,16 +133,22 @@ TEST(AtmosphereFit, ReproducesPublishedTableValues) {
   EXPECT_NEAR(Fit().Evaluate(0.0).speed_of_sound, 340.294, 5e-4);
 }
 
-// Band joins: the standard's layer bases, 80 km and 86 km are joins; C0 at every join (the
-// report's jump), ln p C1 at every join, and at each join the fit's one-sided slopes of all four
-// quantities match the exact model's one-sided slopes (so the exact slope breaks at layer bases
-// are reproduced and there are none elsewhere).
+// Band joins: the standard's layer bases, 80 km, 86 km and the Table I altitudes above are
+// joins; C0 at every join but 86 km (the report's jump; at 86 km the standard's own step), ln p
+// C1 at every join, and at each join the fit's one-sided slopes of all four quantities match the
+// exact model's one-sided slopes (so the exact slope breaks at layer bases are reproduced and
+// there are none elsewhere): to 1e-12 relative below 86 km; above, the band-end slopes are the
+// exact model's 1e-6 m inside the band, and near 110 km, where T's curvature is large, that
+// offset shows at 2e-10 (1e-9 asserted).
 TEST(AtmosphereFit, JoinsAreContinuousAndReproduceExactSlopeBreaks) {
   const StandardAtmosphere1976 exact;
   const std::vector<double>& edges = Fit().BandEdges();
-  ASSERT_GE(edges.size(), 9u);
+  ASSERT_EQ(edges.size(), 20u + 86u);
   EXPECT_DOUBLE_EQ(edges.front(), StandardAtmosphere1976::kMinAltitude);
-  EXPECT_DOUBLE_EQ(edges.back(), StandardAtmosphere1976::kLayeredTopAltitude);
+  EXPECT_DOUBLE_EQ(edges.back(), StandardAtmosphere1976::kTableTopAltitude);
+  for (double h : exact.UpperTableAltitudes()) {
+    EXPECT_NE(std::find(edges.begin(), edges.end(), h), edges.end()) << h;
+  }
   for (int b = 1; b < StandardAtmosphere1976::kLayerCount; ++b) {
     const double base = GeometricAltitude(StandardAtmosphere1976::kLayerBaseGeopotential[b]);
     EXPECT_NE(std::find(edges.begin(), edges.end(), base), edges.end()) << base;
@@ -125,17 +159,19 @@ TEST(AtmosphereFit, JoinsAreContinuousAndReproduceExactSlopeBreaks) {
   const double offset = 1e-6;  // [m], slope change over it is < 1e-15 / m relative
   for (std::size_t i = 1; i + 1 < edges.size(); ++i) {
     SCOPED_TRACE("join at " + std::to_string(edges[i]));
+    if (edges[i] == StandardAtmosphere1976::kLayeredTopAltitude) continue;  // the standard's step
+    const double bound = edges[i] < StandardAtmosphere1976::kLayeredTopAltitude ? 1e-12 : 1e-9;
     const AtmosphereState fl = Fit().Evaluate(edges[i] - offset);
     const AtmosphereState fr = Fit().Evaluate(edges[i] + offset);
     const AtmosphereState el = exact.Evaluate(edges[i] - offset);
     const AtmosphereState er = exact.Evaluate(edges[i] + offset);
     EXPECT_LT(std::fabs(fl.dpressure_dh / fl.pressure - fr.dpressure_dh / fr.pressure), 1e-13);
-    EXPECT_LT(std::fabs(fl.dtemperature_dh - el.dtemperature_dh) / el.temperature, 1e-12);
-    EXPECT_LT(std::fabs(fr.dtemperature_dh - er.dtemperature_dh) / er.temperature, 1e-12);
-    EXPECT_LT(std::fabs(fl.ddensity_dh - el.ddensity_dh) / el.density, 1e-12);
-    EXPECT_LT(std::fabs(fr.ddensity_dh - er.ddensity_dh) / er.density, 1e-12);
-    EXPECT_LT(std::fabs(fl.dspeed_of_sound_dh - el.dspeed_of_sound_dh) / el.speed_of_sound, 1e-12);
-    EXPECT_LT(std::fabs(fr.dspeed_of_sound_dh - er.dspeed_of_sound_dh) / er.speed_of_sound, 1e-12);
+    EXPECT_LT(std::fabs(fl.dtemperature_dh - el.dtemperature_dh) / el.temperature, bound);
+    EXPECT_LT(std::fabs(fr.dtemperature_dh - er.dtemperature_dh) / er.temperature, bound);
+    EXPECT_LT(std::fabs(fl.ddensity_dh - el.ddensity_dh) / el.density, bound);
+    EXPECT_LT(std::fabs(fr.ddensity_dh - er.ddensity_dh) / er.density, bound);
+    EXPECT_LT(std::fabs(fl.dspeed_of_sound_dh - el.dspeed_of_sound_dh) / el.speed_of_sound, bound);
+    EXPECT_LT(std::fabs(fr.dspeed_of_sound_dh - er.dspeed_of_sound_dh) / er.speed_of_sound, bound);
   }
 }
 
@@ -170,10 +206,10 @@ TEST(AtmosphereFit, DerivativesMatchCentralDifferencesOfTheFit) {
   }
 }
 
-// At and above 86 km the fit hands over to the exact model (bit-identical states).
-TEST(AtmosphereFit, HandsOverToExactModelAbove86Km) {
+// At and above 1000 km the fit hands over to the exact model (bit-identical states).
+TEST(AtmosphereFit, HandsOverToExactModelAbove1000Km) {
   const StandardAtmosphere1976 exact;
-  for (double h : {86000.0, 90000.0, 220000.0, 1.0e6, 1.5e6}) {
+  for (double h : {1.0e6, 1.2e6, 1.5e6}) {
     const AtmosphereState f = Fit().Evaluate(h);
     const AtmosphereState e = exact.Evaluate(h);
     EXPECT_EQ(f.temperature, e.temperature) << h;
@@ -182,7 +218,8 @@ TEST(AtmosphereFit, HandsOverToExactModelAbove86Km) {
     EXPECT_EQ(f.speed_of_sound, e.speed_of_sound) << h;
     EXPECT_EQ(f.ddensity_dh, e.ddensity_dh) << h;
   }
-  // And the hand-over is continuous: the fit's 86 km limit from below equals the exact one.
+  // 86 km, where the standard's two parts meet: the fit's limit from below equals its value at
+  // 86 km (the upper part's) within the standard's own step there.
   const AtmosphereState below = Fit().Evaluate(std::nextafter(86000.0, 0.0));
   const AtmosphereState above = Fit().Evaluate(86000.0);
   EXPECT_LT(Relative(below.pressure, above.pressure), 1e-12);
