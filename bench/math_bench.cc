@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -73,11 +74,19 @@ titan::math::Table3 MakeAeroTable(titan::math::GridInterpolation method) {
   return titan::math::Table3("bench", axes, values, method);
 }
 
+// With the gradient (GridTable::Evaluate) or the value alone (GridTable::Value, as the flights
+// read most tables).
+template <bool kValueOnly = false>
 void RunTable(benchmark::State& state, const titan::math::Table3& table) {
   double s = 0.0;
   for (auto _ : state) {
     s = s > 1.0 ? 0.0 : s + 1e-4;
-    benchmark::DoNotOptimize(table.Evaluate({4.4 * s, -9.0 + 17.0 * s, 8.0 - 15.0 * s}));
+    const std::array<double, 3> point = {4.4 * s, -9.0 + 17.0 * s, 8.0 - 15.0 * s};
+    if constexpr (kValueOnly) {
+      benchmark::DoNotOptimize(table.Value(point));
+    } else {
+      benchmark::DoNotOptimize(table.Evaluate(point));
+    }
   }
 }
 
@@ -96,22 +105,13 @@ void BM_Table3CubicHermite(benchmark::State& state) {
 }
 BENCHMARK(BM_Table3CubicHermite);
 
-// The value alone (GridTable::Value), as the flights read most tables.
-void RunTableValue(benchmark::State& state, const titan::math::Table3& table) {
-  double s = 0.0;
-  for (auto _ : state) {
-    s = s > 1.0 ? 0.0 : s + 1e-4;
-    benchmark::DoNotOptimize(table.Value({4.4 * s, -9.0 + 17.0 * s, 8.0 - 15.0 * s}));
-  }
-}
-
 void BM_Table3MonotoneCubicValue(benchmark::State& state) {
-  RunTableValue(state, MakeAeroTable(titan::math::GridInterpolation::kMonotoneCubic));
+  RunTable<true>(state, MakeAeroTable(titan::math::GridInterpolation::kMonotoneCubic));
 }
 BENCHMARK(BM_Table3MonotoneCubicValue);
 
 void BM_Table3CubicHermiteValue(benchmark::State& state) {
-  RunTableValue(state, MakeAeroTable(titan::math::GridInterpolation::kCubicHermite));
+  RunTable<true>(state, MakeAeroTable(titan::math::GridInterpolation::kCubicHermite));
 }
 BENCHMARK(BM_Table3CubicHermiteValue);
 

@@ -144,19 +144,32 @@ AeroValue AeroCoefficientTable::Evaluate(double mach, double alpha, double beta)
 
 void AeroCoefficientTable::LocateWithGradient(double mach, double alpha, double beta,
                                               AeroLocation& location) const {
+  LocateOn<true>(mach, alpha, beta, location);
+}
+
+template <bool kGradient>
+void AeroCoefficientTable::LocateOn(double mach, double alpha, double beta,
+                                    AeroLocation& location) const {
   const double point[3] = {mach, alpha, beta};
+  const auto locate = [](const auto& table, const auto& at, auto& where) {
+    if constexpr (kGradient) {
+      table.LocateWithGradient(at, where);
+    } else {
+      table.Locate(at, where);
+    }
+  };
   switch (axes_.size()) {
     case 0:
       break;
     case 1:
-      table1_->LocateWithGradient({point[axes_[0]]}, location.one);
+      locate(*table1_, std::array<double, 1>{point[axes_[0]]}, location.one);
       break;
     case 2:
-      table2_->LocateWithGradient({point[axes_[0]], point[axes_[1]]}, location.two);
+      locate(*table2_, std::array<double, 2>{point[axes_[0]], point[axes_[1]]}, location.two);
       break;
     default:
-      table3_->LocateWithGradient({point[axes_[0]], point[axes_[1]], point[axes_[2]]},
-                                  location.three);
+      locate(*table3_, std::array<double, 3>{point[axes_[0]], point[axes_[1]], point[axes_[2]]},
+             location.three);
       break;
   }
 }
@@ -191,20 +204,7 @@ AeroValue AeroCoefficientTable::EvaluateAt(const AeroLocation& location) const {
 
 void AeroCoefficientTable::Locate(double mach, double alpha, double beta,
                                   AeroLocation& location) const {
-  const double point[3] = {mach, alpha, beta};
-  switch (axes_.size()) {
-    case 0:
-      break;
-    case 1:
-      table1_->Locate({point[axes_[0]]}, location.one);
-      break;
-    case 2:
-      table2_->Locate({point[axes_[0]], point[axes_[1]]}, location.two);
-      break;
-    default:
-      table3_->Locate({point[axes_[0]], point[axes_[1]], point[axes_[2]]}, location.three);
-      break;
-  }
+  LocateOn<false>(mach, alpha, beta, location);
 }
 
 double AeroCoefficientTable::Value(double mach, double alpha, double beta) const {

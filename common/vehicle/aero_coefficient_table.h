@@ -83,6 +83,10 @@ class AeroCoefficientTable {
   const std::vector<int>& axes() const { return axes_; }
 
  private:
+  // Locate (kGradient false) or LocateWithGradient.
+  template <bool kGradient>
+  void LocateOn(double mach, double alpha, double beta, AeroLocation& location) const;
+
   std::string name_;
   std::vector<int> axes_;
   double constant_ = 0.0;

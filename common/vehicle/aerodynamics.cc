@@ -78,13 +78,31 @@ AeroCoefficients AerodynamicsModel::EvaluateLoads(double mach, double alpha, dou
 
 AeroCoefficients AerodynamicsModel::Partials(int count, double mach, double alpha,
                                              double beta) const {
+  return Gather<true>(count, mach, alpha, beta);
+}
+
+AeroCoefficients AerodynamicsModel::Values(int count, double mach, double alpha,
+                                           double beta) const {
+  return Gather<false>(count, mach, alpha, beta);
+}
+
+template <bool kPartials>
+AeroCoefficients AerodynamicsModel::Gather(int count, double mach, double alpha,
+                                           double beta) const {
   std::array<AeroLocation, kAeroCoefficientCount> location;  // filled where located
   std::array<AeroValue, kAeroCoefficientCount> value{};
   for (int k = 0; k < count; ++k) {
     const auto& table = tables_[static_cast<std::size_t>(k)];
     const int j = location_of_[static_cast<std::size_t>(k)];
-    if (j == k) table.LocateWithGradient(mach, alpha, beta, location[static_cast<std::size_t>(k)]);
-    value[static_cast<std::size_t>(k)] = table.EvaluateAt(location[static_cast<std::size_t>(j)]);
+    AeroLocation& where = location[static_cast<std::size_t>(j)];
+    AeroValue& out = value[static_cast<std::size_t>(k)];
+    if constexpr (kPartials) {
+      if (j == k) table.LocateWithGradient(mach, alpha, beta, where);
+      out = table.EvaluateAt(where);
+    } else {
+      if (j == k) table.Locate(mach, alpha, beta, where);
+      out.value = table.ValueAt(where);
+    }
   }
   AeroCoefficients c;
   c.axial = value[kAxialForce];
@@ -95,28 +113,6 @@ AeroCoefficients AerodynamicsModel::Partials(int count, double mach, double alph
   c.yaw = value[kYawMoment];
   c.x_cp_normal = value[kCpNormal];
   c.x_cp_side = value[kCpSide];
-  return c;
-}
-
-AeroCoefficients AerodynamicsModel::Values(int count, double mach, double alpha,
-                                           double beta) const {
-  std::array<AeroLocation, kAeroCoefficientCount> location;  // filled where located
-  std::array<double, kAeroCoefficientCount> value{};
-  for (int k = 0; k < count; ++k) {
-    const auto& table = tables_[static_cast<std::size_t>(k)];
-    const int j = location_of_[static_cast<std::size_t>(k)];
-    if (j == k) table.Locate(mach, alpha, beta, location[static_cast<std::size_t>(k)]);
-    value[static_cast<std::size_t>(k)] = table.ValueAt(location[static_cast<std::size_t>(j)]);
-  }
-  AeroCoefficients c;
-  c.axial.value = value[kAxialForce];
-  c.side.value = value[kSideForce];
-  c.normal.value = value[kNormalForce];
-  c.roll.value = value[kRollMoment];
-  c.pitch.value = value[kPitchMoment];
-  c.yaw.value = value[kYawMoment];
-  c.x_cp_normal.value = value[kCpNormal];
-  c.x_cp_side.value = value[kCpSide];
   return c;
 }
 

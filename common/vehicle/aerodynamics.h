@@ -112,6 +112,9 @@ class AerodynamicsModel {
   // Values and partials of the coefficients with id below count (the others zero), tables on
   // the same grid sharing the location of the query.
   AeroCoefficients Partials(int count, double mach, double alpha, double beta) const;
+  // Values (kPartials false) or Partials.
+  template <bool kPartials>
+  AeroCoefficients Gather(int count, double mach, double alpha, double beta) const;
 
   std::string name_;
   AeroReference reference_;
