@@ -38,6 +38,19 @@ client --server "$s1" --client-id tl --request-id tl-1 >"$work/long.json" 2>/dev
 long_pid=$!
 wait_for_log "tl-1: running simulate" "$work/s1-long.log"
 sleep 1.5  # the next status announcement (once a second) shows the running job
+# Before the choice is tested: both servers announced, server 1 with its running job (on a
+# loaded machine the discovery and the announcements can lag behind the log).
+busy_seen=""
+for attempt in $(seq 1 20); do
+  if "$bin/client/titan-client" status 2>/dev/null |
+    awk -v a="$s1" -v b="$s2" '$1 == a && $5 >= 1 { x = 1 } $1 == b { y = 1 } END { exit !(x && y) }'
+  then
+    busy_seen=1
+    break
+  fi
+  sleep 0.5
+done
+[ -n "$busy_seen" ] || fail "titan-client status never showed server 1 running and server 2 live"
 for k in 1 2; do
   client --client-id "tf-$k" --request-id "tf-$k" >"$work/free-$k.json" 2>/dev/null ||
     fail "request tf-$k exited $?"
