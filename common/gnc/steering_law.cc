@@ -671,7 +671,10 @@ SteeringSolution SolveSteering(const StageAim& aim, double t, const Eigen::Vecto
       StateEntry(start, i) = previous.solver_state[static_cast<std::size_t>(i)];
     }
   }
-  const SolveOutcome<double> r = SolveCore(in, options, &fixed_point, warm ? &start : nullptr);
+  SolveOutcome<double> r = SolveCore(in, options, &fixed_point, warm ? &start : nullptr);
+  // A warm start that does not converge is tried again cold: every cycle that converges from
+  // the state alone still does.
+  if (warm && r.status != SolveStatus::kConverged) r = SolveCore(in, options, &fixed_point);
   if (record != nullptr) Keep(in, fixed_point, r, record);
   SteeringSolution solution = ToSolution<SteeringSolution>(r, t, previous);
   if (r.status == SolveStatus::kConverged) {

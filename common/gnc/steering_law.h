@@ -91,7 +91,8 @@ struct SteeringSolverOptions {
   //! change of the predicted cutoff velocity between iterations, at most this; > 0 and finite.
   double velocity_tolerance = 1e-6;
   //! Start from the previous parameters' solver_state when they have one (the previous cycle's
-  //! fixed point, a few iterations from this cycle's) instead of from the state alone.
+  //! fixed point, a few iterations from this cycle's) instead of from the state alone; a warm
+  //! start that does not converge is tried again from the state alone.
   bool warm_start = true;
 
   //! True if every field is valid; otherwise false with *why (if not null) naming the field.

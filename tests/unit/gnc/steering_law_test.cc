@@ -510,6 +510,20 @@ TEST(SolveSteeringTest, WarmStartFromThePreviousCycleMeetsTheColdStartInFewerIte
   }
 }
 
+// A solver state that leads nowhere (the predicted cutoff at the Earth's centre) does not stop
+// a solve that converges from the state alone: the warm start that fails is tried cold.
+TEST(SolveSteeringTest, AFailingWarmStartIsTriedCold) {
+  for (const Case& c : {StageTwoCase(), StageOneCase()}) {
+    const SteeringSolution cold = Solve(c);
+    ASSERT_EQ(cold.status, SolveStatus::kConverged);
+    SteeringParameters broken = cold.parameters;
+    broken.solver_state.fill(0.0);
+    const SteeringSolution s = Solve(c, broken);
+    ASSERT_EQ(s.status, SolveStatus::kConverged);
+    ExpectSameParameters(s.parameters, cold.parameters);
+  }
+}
+
 TEST(SolveSteeringTest, InsufficientPropellantKeepsThePreviousParameters) {
   Case c = StageTwoCase();
   c.burnout_time = c.t + 100.0;  // the aim needs about 166 s
