@@ -3,9 +3,9 @@
 // those of every fit a mission makes at load time (its SRM splines and its mass-property
 // polynomials), and how far the interpolant of its aerodynamic tables is from sequential PCHIP.
 
-#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -63,8 +63,8 @@ void PrintAeroInterpolants(const vehicle::Vehicle& v) {
           "%.4g) at Mach %.3f, alpha %.2f deg, beta %.2f deg\n",
           vehicle::ConfigurationName(configuration), vehicle::AeroCoefficientName(id), d.points,
           d.largest, d.value_range > 0.0 ? d.largest / d.value_range : 0.0, d.value_range,
-          d.at[vehicle::kMach], d.at[vehicle::kAlpha] * 180.0 / M_PI,
-          d.at[vehicle::kBeta] * 180.0 / M_PI);
+          d.at[vehicle::kMach], d.at[vehicle::kAlpha] * 180.0 / std::numbers::pi,
+          d.at[vehicle::kBeta] * 180.0 / std::numbers::pi);
     }
   }
   std::cout << "\n";

@@ -199,7 +199,6 @@ AtmosphereFit::AtmosphereFit(const StandardAtmosphere1976& exact) : exact_(exact
     bands_.push_back(band);
   }
 
-  static_assert(std::numeric_limits<unsigned char>::max() >= 127);
   if (bands_.size() > std::numeric_limits<unsigned char>::max()) {
     throw std::logic_error("AtmosphereFit: more bands than the band index holds");
   }
