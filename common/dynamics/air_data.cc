@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/environment/earth_frames.h"
 #include "common/vehicle/air_angles.h"
@@ -12,6 +13,18 @@ AirData ComputeAirData(const AirDataInputs& in, const environment::AtmosphereFit
                        const environment::WindProfile* wind) {
   namespace env = titan::environment;
   AirData out;
+  if (in.skip_above_top) {
+    const double bound = in.p_I.norm() - environment::wgs84::kSemiMajorAxis;
+    if (bound > atmosphere.top().top) {
+      out.above_top = true;
+      out.position.latitude = out.position.longitude = std::numeric_limits<double>::quiet_NaN();
+      out.position.height = bound;
+      out.v_air_I = env::EarthRelativeVelocity(in.p_I, in.v_I);
+      out.v_air_B = in.R_IB.transpose() * out.v_air_I;
+      out.airspeed = out.v_air_B.norm();
+      return out;
+    }
+  }
   const Eigen::Matrix3d R_IE = env::RotationInertialFromEarthFixed(in.earth_angle);
   const env::GeodeticFrame g =
       env::EarthFixedToGeodeticFrame(R_IE.transpose() * in.p_I, in.geodetic_angles);

@@ -29,6 +29,10 @@ struct AirDataInputs {
   //! false: AirData::position.latitude and longitude are not evaluated (NaN), for callers that
   //! read only the height (everything else is the same bit for bit).
   bool geodetic_angles = true;
+  //! true: above the atmosphere's top (AtmosphereFit::top().top) by the bound |p_I| - a, which
+  //! the geodetic height never falls below (the ellipsoid lies within the sphere of radius a),
+  //! the air data are not evaluated: AirData::above_top (see there). false: always evaluated.
+  bool skip_above_top = true;
 };
 
 struct AirData {
@@ -46,10 +50,17 @@ struct AirData {
   double beta = 0.0;                                     //!< sideslip [rad]
   double q_alpha = 0.0;                                  //!< q alpha [Pa rad]
   double q_beta = 0.0;                                   //!< q beta [Pa rad]
+  //! Not evaluated, above the atmosphere's top (AirDataInputs::skip_above_top): density,
+  //! pressure and q are 0 as they would be (AtmosphereTop), position.height is the bound
+  //! |p_I| - a (below the geodetic height; latitude and longitude NaN), v_air_I = v_I - w x p_I
+  //! (no wind), v_air_B and airspeed from it; everything else is 0 (mach, alpha, beta, the
+  //! atmosphere's temperature and speed of sound, the wind) or identity (R_IL).
+  bool above_top = false;
 };
 
 //! Air data at one instant. The wind may be null (calm). alpha and beta are 0 when the airspeed
-//! is below 1e-6 m/s (on the pad in calm air).
+//! is below 1e-6 m/s (on the pad in calm air). Above the atmosphere's top only what
+//! AirData::above_top says (unless in.skip_above_top is false).
 AirData ComputeAirData(const AirDataInputs& in, const environment::AtmosphereFit& atmosphere,
                        const environment::WindProfile* wind);
 

@@ -83,6 +83,24 @@ Eigen::Array4d EvaluatePolynomials(const std::array<Eigen::Array4d, N>& c, doubl
   return acc;
 }
 
+// The top's fade factor f(h) = 1 - S(u) and its first two altitude derivatives, for
+// fade_start < h < top (atmosphere_fit.h).
+struct Fade {
+  double value = 1.0;
+  double slope = 0.0;      // [1/m]
+  double curvature = 0.0;  // [1/m^2]
+};
+Fade FadeAt(const AtmosphereTop& top, double altitude) {
+  const double inv_width = 1.0 / (top.top - top.fade_start);
+  const double u = (altitude - top.fade_start) * inv_width;
+  const double u2 = u * u;
+  Fade f;
+  f.value = 1.0 - u2 * u * (10.0 + u * (-15.0 + 6.0 * u));
+  f.slope = -30.0 * u2 * (1.0 + u * (-2.0 + u)) * inv_width;  // -30 u^2 (1 - u)^2
+  f.curvature = -60.0 * u * (1.0 + u * (-3.0 + 2.0 * u)) * inv_width * inv_width;
+  return f;
+}
+
 std::string FormatAltitude(double altitude) {
   std::ostringstream out;
   out.precision(10);
@@ -112,7 +130,32 @@ double RelativeJump(double left, double right) {
 
 }  // namespace
 
-AtmosphereFit::AtmosphereFit(const StandardAtmosphere1976& exact) : exact_(exact) {
+AtmosphereFit::AtmosphereFit(const StandardAtmosphere1976& exact, AtmosphereTop top)
+    : exact_(exact), top_(top) {
+  const bool start_finite = std::isfinite(top.fade_start);
+  const bool top_finite = std::isfinite(top.top);
+  if (std::isnan(top.fade_start) || top.fade_start == -std::numeric_limits<double>::infinity()) {
+    throw std::invalid_argument("AtmosphereTop.fade_start must be finite or +inf, got " +
+                                FormatAltitude(top.fade_start));
+  }
+  if (std::isnan(top.top) || top.top == -std::numeric_limits<double>::infinity()) {
+    throw std::invalid_argument("AtmosphereTop.top must be finite or +inf, got " +
+                                FormatAltitude(top.top));
+  }
+  if (start_finite != top_finite) {
+    throw std::invalid_argument(
+        "AtmosphereTop: fade_start and top must be both finite or both +inf, got " +
+        FormatAltitude(top.fade_start) + " m and " + FormatAltitude(top.top) + " m");
+  }
+  if (start_finite && !(top.fade_start < top.top)) {
+    throw std::invalid_argument("AtmosphereTop.fade_start must be below top, got " +
+                                FormatAltitude(top.fade_start) + " m and " +
+                                FormatAltitude(top.top) + " m");
+  }
+  if (start_finite && top.fade_start < StandardAtmosphere1976::kMinAltitude) {
+    throw std::invalid_argument("AtmosphereTop.fade_start must be at least -5000 m, got " +
+                                FormatAltitude(top.fade_start) + " m");
+  }
   // Natural joins: the layer bases, 80 km (M/M0 correction starts) and 86 km.
   std::vector<double> joins{StandardAtmosphere1976::kMinAltitude};
   for (int b = 1; b < StandardAtmosphere1976::kLayerCount; ++b) {
@@ -250,14 +293,41 @@ const AtmosphereFit::Band& AtmosphereFit::BandOf(double altitude) const {
   return bands_[i];
 }
 
-AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
-  CheckAltitude(altitude);
+AtmosphereState AtmosphereFit::EvaluateUnfaded(double altitude) const {
   if (altitude >= StandardAtmosphere1976::kTableTopAltitude) return exact_.Evaluate(altitude);
   return EvaluateBand(BandOf(altitude), altitude);
 }
 
+AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
+  CheckAltitude(altitude);
+  if (altitude >= top_.top) {
+    // Above the top: temperature and speed of sound of the standard, no air.
+    AtmosphereState s = EvaluateUnfaded(altitude);
+    s.pressure = s.density = s.dpressure_dh = s.ddensity_dh = 0.0;
+    return s;
+  }
+  AtmosphereState s = EvaluateUnfaded(altitude);
+  if (altitude > top_.fade_start) {
+    const Fade f = FadeAt(top_, altitude);
+    s.dpressure_dh = f.value * s.dpressure_dh + f.slope * s.pressure;
+    s.pressure *= f.value;
+    s.ddensity_dh = f.value * s.ddensity_dh + f.slope * s.density;
+    s.density *= f.value;
+  }
+  return s;
+}
+
 double AtmosphereFit::DensityCurvature(double altitude) const {
   CheckAltitude(altitude);
+  if (altitude >= top_.top) return 0.0;
+  const double curvature = DensityCurvatureUnfaded(altitude);
+  if (!(altitude > top_.fade_start)) return curvature;
+  const AtmosphereState s = EvaluateUnfaded(altitude);
+  const Fade f = FadeAt(top_, altitude);
+  return f.value * curvature + 2.0 * f.slope * s.ddensity_dh + f.curvature * s.density;
+}
+
+double AtmosphereFit::DensityCurvatureUnfaded(double altitude) const {
   if (altitude >= StandardAtmosphere1976::kTableTopAltitude) {
     // The exponential tail: rho'' = rho'^2 / rho exactly.
     const AtmosphereState s = exact_.Evaluate(altitude);
@@ -294,7 +364,8 @@ AtmosphereFitReport AtmosphereFit::Report(double min_altitude, double max_altitu
     for (std::size_t k = 0; k < count; ++k) {
       const double h = start + step * static_cast<double>(k);
       if (h < min_altitude || h > max_altitude) continue;
-      const AtmosphereState f = Evaluate(h);
+      CheckAltitude(h);
+      const AtmosphereState f = EvaluateUnfaded(h);
       const AtmosphereState e = exact_.Evaluate(h);
       Accumulate(report.temperature, h, f.temperature, e.temperature, f.dtemperature_dh,
                  e.dtemperature_dh);

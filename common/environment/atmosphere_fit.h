@@ -24,6 +24,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "common/environment/standard_atmosphere.h"
@@ -51,30 +52,50 @@ struct AtmosphereFitReport {
   std::size_t check_points = 0;     //!< number of check points [-]
 };
 
+//! Where an atmosphere ends for the flights that use it. Above fade_start the density and the
+//! pressure (with their altitude derivatives) are multiplied by f(h) = 1 - S(u),
+//! u = (h - fade_start) / (top - fade_start), S(u) = 10 u^3 - 15 u^4 + 6 u^5 the quintic
+//! smoothstep: f is 1 at fade_start and 0 at top with its first and second derivatives 0 at both
+//! ends, so density and pressure stay twice continuously differentiable in altitude; at and above
+//! top they are 0. Temperature and speed of sound are not faded. The default (both +inf) is no
+//! top: the standard's values everywhere.
+struct AtmosphereTop {
+  double fade_start = std::numeric_limits<double>::infinity();  //!< [m] geometric altitude
+  double top = std::numeric_limits<double>::infinity();         //!< [m], > fade_start if finite
+};
+
 //! Piecewise-polynomial fit of StandardAtmosphere1976. Immutable after construction; Evaluate is
 //! thread-safe.
 class AtmosphereFit {
  public:
   static constexpr int kDegree = 6;  //!< polynomial degree in every band [-]
 
-  //! Fits a copy of `exact` (kept for the hand-over above 86 km and for Report()).
-  explicit AtmosphereFit(const StandardAtmosphere1976& exact = StandardAtmosphere1976());
+  //! Fits a copy of `exact` (kept for the hand-over above 86 km and for Report()), ending at
+  //! `top` (AtmosphereTop). Throws std::invalid_argument naming the field for a top that is NaN,
+  //! -inf, finite with fade_start >= top or fade_start below the model's -5000 m, or finite in
+  //! one field only.
+  explicit AtmosphereFit(const StandardAtmosphere1976& exact = StandardAtmosphere1976(),
+                         AtmosphereTop top = {});
 
-  //! State at geometric altitude [m], with analytic derivatives of the polynomials. Same input
-  //! rules as StandardAtmosphere1976::Evaluate: std::invalid_argument for a non-finite altitude,
-  //! std::out_of_range below -5000 m; both messages name the altitude.
+  //! State at geometric altitude [m], with analytic derivatives of the polynomials, faded by
+  //! the top. Same input rules as StandardAtmosphere1976::Evaluate: std::invalid_argument for a
+  //! non-finite altitude, std::out_of_range below -5000 m; both messages name the altitude.
   AtmosphereState Evaluate(double altitude) const;
 
   //! d^2(rho)/dh^2 [kg/m^5] of the fit at geometric altitude [m] (the altitude derivative of
   //! Evaluate's ddensity_dh, for the variational equations): from the polynomials below
-  //! 1000 km; above, rho'^2 / rho of the exponential tail. Same input rules as Evaluate.
+  //! 1000 km; above, rho'^2 / rho of the exponential tail; with the top's fade
+  //! (f rho'' + 2 f' rho' + f'' rho). Same input rules as Evaluate.
   double DensityCurvature(double altitude) const;
 
-  //! Errors against the exact model on a uniform 2.5 m grid from -4998.75 m to 85998.75 m and a
-  //! 25 m grid from 86012.5 m to 999987.5 m (none of it on a fitting point), the points within
-  //! [min_altitude, max_altitude] [m], and the value jumps at every band join but 86 km (where
-  //! the standard's two parts meet with a step of their own). Costs about
-  //! 73 000 evaluations of both models over the whole range.
+  //! The top this fit ends at.
+  const AtmosphereTop& top() const { return top_; }
+
+  //! Errors of the fit without its top against the exact model on a uniform 2.5 m grid from
+  //! -4998.75 m to 85998.75 m and a 25 m grid from 86012.5 m to 999987.5 m (none of it on a fitting
+  //! point), the points within [min_altitude, max_altitude] [m], and the value jumps at every band
+  //! join but 86 km (where the standard's two parts meet with a step of their own). Costs about 73
+  //! 000 evaluations of both models over the whole range.
   AtmosphereFitReport Report(double min_altitude = StandardAtmosphere1976::kMinAltitude,
                              double max_altitude = StandardAtmosphere1976::kTableTopAltitude) const;
 
@@ -93,10 +114,13 @@ class AtmosphereFit {
   };
 
   AtmosphereState EvaluateBand(const Band& band, double altitude) const;
+  AtmosphereState EvaluateUnfaded(double altitude) const;  // checked altitude
+  double DensityCurvatureUnfaded(double altitude) const;   // checked altitude
   const Band& BandOf(double altitude) const;  // the band holding a checked altitude < 86 km
   void CheckAltitude(double altitude) const;
 
   StandardAtmosphere1976 exact_;
+  AtmosphereTop top_;
   std::vector<double> edges_;  // size bands_.size() + 1
   std::vector<Band> bands_;
   std::vector<unsigned char> band_index_;  // first band touching each kLookupStep bucket

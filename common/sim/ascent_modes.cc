@@ -16,7 +16,7 @@ using mission::EventTrigger;
 using vehicle::Configuration;
 
 const env::AtmosphereFit& SharedAtmosphere() {
-  static const env::AtmosphereFit fit;
+  static const env::AtmosphereFit fit(env::StandardAtmosphere1976(), kFlightAtmosphereTop);
   return fit;
 }
 

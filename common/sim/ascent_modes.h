@@ -36,8 +36,15 @@ inline constexpr double kLoadReliefRampDuration = 5.0;
 //! How the attitude command is formed.
 enum class Steering { kOpenLoop, kStage1, kHold, kStage2 };
 
-//! The atmosphere fit the flights use. It depends on no input and costs a good part of a flight
-//! to build, so it is built once, on first use (immutable afterwards; thread-safe start).
+//! Where the flights' atmosphere ends (environment::AtmosphereTop): density and pressure fade
+//! out from 120 km and are 0 from 140 km, where q on the bundled flights is below 0.04 Pa
+//! (docs/models.md gives what this changes). Above it the equations of motion read no air data
+//! and no aerodynamic table.
+inline constexpr environment::AtmosphereTop kFlightAtmosphereTop{120.0e3, 140.0e3};
+
+//! The atmosphere fit the flights use, ending at kFlightAtmosphereTop. It depends on no input
+//! and costs a good part of a flight to build, so it is built once, on first use (immutable
+//! afterwards; thread-safe start).
 const environment::AtmosphereFit& SharedAtmosphere();
 
 //! Free-molecular heating rate 0.5 rho V^3 [W/m^2] (the fairing-separation criterion).

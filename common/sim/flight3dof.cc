@@ -118,20 +118,28 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
 
   FlightSample Sample(double t, const Eigen::VectorXd& x) const {
     const Evaluation& e = CachedEvaluate(t, x);
+    // Above the atmosphere's top the equations of motion skip the air data: a sample has them
+    // all (q is 0 there either way).
+    const dynamics::AirData full =
+        e.air.above_top ? dynamics::ComputeAirData({x.head<3>(), x.segment<3>(3), e.R_IB,
+                                                    modes_.EarthAngle(t), false, false},
+                                                   atmosphere_, wind_)
+                        : dynamics::AirData{};
+    const dynamics::AirData& air = e.air.above_top ? full : e.air;
     FlightSample s;
     s.t = t;
     s.p_I = x.head<3>();
     s.v_I = x.segment<3>(3);
     s.mass = x[kMassIndex];
-    s.altitude = e.air.position.height;
-    s.mach = e.air.mach;
-    s.dynamic_pressure = e.air.dynamic_pressure;
-    s.alpha = e.air.alpha;
-    s.beta = e.air.beta;
+    s.altitude = air.position.height;
+    s.mach = air.mach;
+    s.dynamic_pressure = air.dynamic_pressure;
+    s.alpha = air.alpha;
+    s.beta = air.beta;
     s.q_IB = math::QuaternionFromRotationMatrix(e.R_IB);
     s.thrust = e.thrust;
     s.sensed_axial_acceleration = e.sensed_axial;
-    s.heating_rate = HeatingRate(e.air);
+    s.heating_rate = HeatingRate(air);
     return s;
   }
 
@@ -253,7 +261,10 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
       }
     }
     const auto& aero = vehicle_.model(modes_.configuration()).aerodynamics;
-    const auto c = aero.ForceValues(e.air.mach, e.air.alpha, e.air.beta);
+    // Without air (q = 0: above the atmosphere's top) the force is zero: no table is read.
+    const auto c = e.air.dynamic_pressure == 0.0
+                       ? vehicle::AeroCoefficients{}
+                       : aero.ForceValues(e.air.mach, e.air.alpha, e.air.beta);
     const double qS = e.air.dynamic_pressure * aero.reference().area;
     const Eigen::Vector3d aero_B(-qS * c.axial.value, qS * c.side.value, -qS * c.normal.value);
     const Eigen::Vector3d force_B = Eigen::Vector3d(e.thrust, 0.0, 0.0) + aero_B;
@@ -322,7 +333,10 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
       }
     }
     const auto& aero = vehicle_.model(modes_.configuration()).aerodynamics;
-    const auto c = TangentForceCoefficientsAt(aero, e.air.mach, e.air.alpha, e.air.beta);
+    // Above the atmosphere's top q is 0 with all its derivatives: no table is read.
+    const auto c = e.air.above_top
+                       ? TangentForceCoefficients{}
+                       : TangentForceCoefficientsAt(aero, e.air.mach, e.air.alpha, e.air.beta);
     const TangentScalar qS = e.air.dynamic_pressure * aero.reference().area;
     const TangentVector3 force_B(e.thrust - qS * c.axial, qS * c.side, -qS * c.normal);
     e.sensed_axial = force_B.x() / m;

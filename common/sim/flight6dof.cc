@@ -153,19 +153,27 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
   FlightSample Sample(double t, const Eigen::VectorXd& x) const {
     const Evaluation& e = CachedEvaluate(t, x);
+    // Above the atmosphere's top the equations of motion skip the air data: a sample has them
+    // all (q is 0 there either way).
+    const dynamics::AirData full =
+        e.air.above_top ? dynamics::ComputeAirData({x.head<3>(), x.segment<3>(3), e.R_IB,
+                                                    modes_.EarthAngle(t), false, false},
+                                                   atmosphere_, wind_)
+                        : dynamics::AirData{};
+    const dynamics::AirData& air = e.air.above_top ? full : e.air;
     FlightSample s;
     s.t = t;
     s.p_I = x.head<3>();
     s.v_I = x.segment<3>(3);
     s.mass = x[kMassIndex];
-    s.altitude = e.air.position.height;
-    s.mach = e.air.mach;
-    s.dynamic_pressure = e.air.dynamic_pressure;
-    s.alpha = e.air.alpha;
-    s.beta = e.air.beta;
+    s.altitude = air.position.height;
+    s.mach = air.mach;
+    s.dynamic_pressure = air.dynamic_pressure;
+    s.alpha = air.alpha;
+    s.beta = air.beta;
     s.thrust = e.thrust;
     s.sensed_axial_acceleration = e.sensed_axial;
-    s.heating_rate = HeatingRate(e.air);
+    s.heating_rate = HeatingRate(air);
     s.q_IB = x.segment<4>(kAttitudeIndex);
     s.w_B = x.segment<3>(kRateIndex);
     s.attitude_error_B = e.attitude_error;
@@ -320,7 +328,11 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     const auto& model = vehicle_.model(config);
     const auto mp = model.mass_properties.Evaluate(m);
     const Eigen::Matrix3d inertia_rate = mp.d_inertia_d_mass * (-engines.flow);
-    const auto coefficients = model.aerodynamics.LoadValues(e.air.mach, e.air.alpha, e.air.beta);
+    // Without air (q = 0: above the atmosphere's top) the loads are zero: no table is read.
+    const auto coefficients =
+        e.air.dynamic_pressure == 0.0
+            ? vehicle::AeroCoefficients{}
+            : model.aerodynamics.LoadValues(e.air.mach, e.air.alpha, e.air.beta);
     const auto aero = model.aerodynamics.Loads(coefficients, e.air.dynamic_pressure, mp.cg_B);
 
     // Autopilot inputs.

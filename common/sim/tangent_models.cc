@@ -117,6 +117,18 @@ TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVec
                                      const env::AtmosphereFit& atmosphere,
                                      const env::WindProfile* wind) {
   TangentAirData out;
+  const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
+  const TangentScalar radius = sqrt(p_I.squaredNorm());
+  if (radius.a - env::wgs84::kSemiMajorAxis > atmosphere.top().top) {
+    out.above_top = true;
+    out.height = radius - env::wgs84::kSemiMajorAxis;
+    for (int i = 0; i < 3; ++i) out.R_IL(i, i) = TangentScalar(1.0);  // (zero jets elsewhere)
+    out.dwind_dh_L = TangentVector3(TangentScalar(0.0), TangentScalar(0.0), TangentScalar(0.0));
+    out.v_air_I = v_I - w_E.cross(p_I);
+    out.v_air_B = R_IB.transpose() * out.v_air_I;
+    out.airspeed = sqrt(out.v_air_B.squaredNorm());
+    return out;
+  }
   const TangentMatrix3 R_IE = TangentRotationInertialFromEarthFixed(earth_angle);
   const TangentVector3 p_E = R_IE.transpose() * p_I;
   const env::GeodeticFrame g = env::EarthFixedToGeodeticFrame(ValueOf(p_E), false);
@@ -145,7 +157,6 @@ TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVec
   out.speed_of_sound = Lift(a.speed_of_sound, a.dspeed_of_sound_dh, out.height);
   out.ddensity_dh = Lift(a.ddensity_dh, atmosphere.DensityCurvature(h), out.height);
 
-  const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
   out.v_air_I = v_I - w_E.cross(p_I);
   TangentMatrix3 R_EL;
   R_EL << -sin_lat * cos_lon, -sin_lon, -cos_lat * cos_lon,  //

@@ -73,10 +73,15 @@ struct TangentAirData {
   TangentScalar dynamic_pressure;  //!< [Pa]
   TangentScalar alpha;             //!< [rad]
   TangentScalar beta;              //!< [rad]
+  //! Above the atmosphere's top, as dynamics::AirData::above_top: height the bound |p_I| - a,
+  //! v_air_I = v_I - w x p_I, v_air_B and airspeed in jets; everything else 0 (R_IL identity).
+  //! Exact: above the top density and pressure are 0 with all their derivatives.
+  bool above_top = false;
 };
 
 //! dynamics::ComputeAirData in jets (the geodetic height and the local frame lifted with their
-//! exact gradients: the ellipsoid normal, and north / (M + h), east / ((N + h) cos(lat))).
+//! exact gradients: the ellipsoid normal, and north / (M + h), east / ((N + h) cos(lat))), with
+//! its shortcut above the atmosphere's top (the same test on the values).
 TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVector3& v_I,
                                      const TangentMatrix3& R_IB, const TangentScalar& earth_angle,
                                      const environment::AtmosphereFit& atmosphere,

@@ -121,6 +121,8 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
 
 TangentAeroLoads TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
                                     const TangentAirData& air, const TangentVector3& cg_B) {
+  // Above the atmosphere's top q is 0 with all its derivatives: zero loads, no table read.
+  if (air.above_top) return {};
   const auto c = model.EvaluateLoads(air.mach.a, air.alpha.a, air.beta.a);
   const auto lift = [&](const vehicle::AeroValue& v) {
     return TangentScalar(v.value,

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/environment/earth_frames.h"
+#include "common/environment/wgs84.h"
 #include "common/math/quaternion.h"
 
 namespace titan::dynamics {
@@ -111,6 +112,49 @@ TEST(AirData, WithoutGeodeticAnglesEverythingElseIsTheSame) {
   EXPECT_EQ(without.alpha, with.alpha);
   EXPECT_EQ(without.beta, with.beta);
   EXPECT_GT(with.airspeed, 100.0);
+}
+
+// Above the atmosphere's top the air data are skipped: q 0 as the full computation has it, the
+// height a lower bound of the geodetic one; the full computation on request.
+TEST(AirData, AboveTheTopOnlyTheBoundAndTheAirRelativeVelocityAreFormed) {
+  const env::AtmosphereFit atmosphere(env::StandardAtmosphere1976(),
+                                      env::AtmosphereTop{120000.0, 140000.0});
+  const double theta = 0.3;
+  for (double latitude : {0.0, 28.56, 60.0, 89.0}) {
+    for (double height : {100000.0, 139000.0, 141000.0, 150000.0, 400000.0}) {
+      const env::Geodetic here{latitude * kDeg, -80.58 * kDeg, height};
+      const auto ground = env::GroundPointInertial(here, theta);
+      const Eigen::Matrix3d R_IL =
+          env::RotationInertialFromLocal(here.latitude, here.longitude, theta);
+      AirDataInputs in{ground.position,
+                       ground.velocity + R_IL * Eigen::Vector3d(7000.0, 0.0, -50.0), R_IL, theta,
+                       false};
+      const AirData fast = ComputeAirData(in, atmosphere, nullptr);
+      in.skip_above_top = false;
+      const AirData full = ComputeAirData(in, atmosphere, nullptr);
+      EXPECT_FALSE(full.above_top);
+      // The shortcut is taken only where |p| - a is above the top, never below the top.
+      const double bound = ground.position.norm() - env::wgs84::kSemiMajorAxis;
+      EXPECT_EQ(fast.above_top, bound > 140000.0) << latitude << " " << height;
+      EXPECT_LE(bound, height + 1e-6);
+      if (!fast.above_top) {
+        EXPECT_EQ(fast.position.height, full.position.height);
+        EXPECT_EQ(fast.dynamic_pressure, full.dynamic_pressure);
+        continue;
+      }
+      EXPECT_EQ(full.dynamic_pressure, 0.0);
+      EXPECT_EQ(fast.dynamic_pressure, 0.0);
+      EXPECT_EQ(fast.atmosphere.pressure, 0.0);
+      EXPECT_EQ(fast.atmosphere.density, 0.0);
+      EXPECT_EQ(fast.position.height, bound);
+      EXPECT_LE(fast.position.height, full.position.height + 1e-6);
+      EXPECT_TRUE(std::isnan(fast.position.latitude));
+      EXPECT_NEAR((fast.v_air_B - full.v_air_B).norm(), 0.0, 1e-9);
+      EXPECT_EQ(fast.airspeed, fast.v_air_B.norm());
+      EXPECT_GT(full.mach, 5.0);
+      EXPECT_EQ(fast.mach, 0.0);
+    }
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/environment/standard_atmosphere.h"
@@ -239,6 +240,115 @@ TEST(AtmosphereFit, InvalidAltitudesThrowNamingTheAltitude) {
     EXPECT_THAT(e.what(), HasSubstr("must be finite, got inf"));
   }
   EXPECT_NO_THROW(Fit().Evaluate(-5000.0));
+}
+
+// --- The top (AtmosphereTop).
+
+const AtmosphereFit& TopFit() {
+  static const AtmosphereFit fit(StandardAtmosphere1976(), AtmosphereTop{120.0e3, 140.0e3});
+  return fit;
+}
+
+TEST(AtmosphereTop, BelowTheFadeTheFitIsUnchangedBitForBit) {
+  for (double h : {-4000.0, 0.0, 11000.0, 50000.0, 86000.0, 100000.0, 119999.0, 120000.0}) {
+    const AtmosphereState a = Fit().Evaluate(h);
+    const AtmosphereState b = TopFit().Evaluate(h);
+    EXPECT_EQ(a.pressure, b.pressure) << h;
+    EXPECT_EQ(a.density, b.density) << h;
+    EXPECT_EQ(a.dpressure_dh, b.dpressure_dh) << h;
+    EXPECT_EQ(a.ddensity_dh, b.ddensity_dh) << h;
+    EXPECT_EQ(a.temperature, b.temperature) << h;
+    EXPECT_EQ(Fit().DensityCurvature(h), TopFit().DensityCurvature(h)) << h;
+  }
+}
+
+TEST(AtmosphereTop, AtAndAboveTheTopThereIsNoAirButTheTemperatureStays) {
+  for (double h : {140000.0, 140000.5, 200000.0, 999000.0, 1200000.0}) {
+    const AtmosphereState a = Fit().Evaluate(h);
+    const AtmosphereState b = TopFit().Evaluate(h);
+    EXPECT_GT(a.density, 0.0) << h;
+    EXPECT_EQ(b.density, 0.0) << h;
+    EXPECT_EQ(b.pressure, 0.0) << h;
+    EXPECT_EQ(b.ddensity_dh, 0.0) << h;
+    EXPECT_EQ(b.dpressure_dh, 0.0) << h;
+    EXPECT_EQ(TopFit().DensityCurvature(h), 0.0) << h;
+    EXPECT_EQ(a.temperature, b.temperature) << h;
+    EXPECT_EQ(a.speed_of_sound, b.speed_of_sound) << h;
+  }
+}
+
+TEST(AtmosphereTop, TheFadeIsTheQuinticSmoothstepOfTheFit) {
+  // Halfway the factor is exactly 1/2; at a quarter 1 - S(1/4) = 1 - 0.103515625.
+  for (const auto& [h, factor] : {std::pair{130000.0, 0.5}, std::pair{125000.0, 0.896484375}}) {
+    const AtmosphereState a = Fit().Evaluate(h);
+    const AtmosphereState b = TopFit().Evaluate(h);
+    EXPECT_NEAR(b.density / a.density, factor, 1e-15) << h;
+    EXPECT_NEAR(b.pressure / a.pressure, factor, 1e-15) << h;
+  }
+}
+
+TEST(AtmosphereTop, DensityAndPressureAreTwiceContinuouslyDifferentiableThroughTheFade) {
+  // The slopes against central differences of the values inside the fade and astride both of
+  // its ends; the curvature against central differences of the slopes away from the fit's own
+  // band joins (every 5 km here), where the fit itself is only C1.
+  const AtmosphereFit& fit = TopFit();
+  const double d = 0.5;    // [m]
+  const double dv = 0.01;  // [m], small enough for the fit's curvature steps at its joins
+  for (double h : {120000.0, 120000.25, 123456.0, 130000.0, 137000.0, 139999.75, 140000.0}) {
+    const AtmosphereState up = fit.Evaluate(h + dv);
+    const AtmosphereState down = fit.Evaluate(h - dv);
+    const AtmosphereState at = fit.Evaluate(h);
+    EXPECT_NEAR((up.density - down.density) / (2.0 * dv), at.ddensity_dh,
+                1e-9 * Fit().Evaluate(h).density)
+        << h;
+    EXPECT_NEAR((up.pressure - down.pressure) / (2.0 * dv), at.dpressure_dh,
+                1e-9 * Fit().Evaluate(h).pressure)
+        << h;
+  }
+  for (double h : {121234.5, 123456.0, 127777.0, 132222.0, 137000.0, 139000.0}) {
+    const double slope_up = fit.Evaluate(h + d).ddensity_dh;
+    const double slope_down = fit.Evaluate(h - d).ddensity_dh;
+    EXPECT_NEAR((slope_up - slope_down) / (2.0 * d), fit.DensityCurvature(h),
+                1e-12 * Fit().Evaluate(h).density)
+        << h;
+  }
+  // The ends are met with zero slope and curvature of the factor: just inside them the values
+  // are within the fit's own to second order.
+  const double h0 = 120000.0 + 1.0;
+  EXPECT_NEAR(TopFit().Evaluate(h0).density / Fit().Evaluate(h0).density, 1.0, 1e-11);
+  const double h1 = 140000.0 - 1.0;
+  EXPECT_LT(TopFit().Evaluate(h1).density / Fit().Evaluate(h1).density, 1e-11);
+}
+
+TEST(AtmosphereTop, InvalidTopsAreRejectedNamingTheField) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto message = [](AtmosphereTop top) {
+    try {
+      AtmosphereFit fit(StandardAtmosphere1976(), top);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_THAT(message({140000.0, 120000.0}), HasSubstr("fade_start must be below top"));
+  EXPECT_THAT(message({130000.0, 130000.0}), HasSubstr("fade_start must be below top"));
+  EXPECT_THAT(message({120000.0, inf}), HasSubstr("both finite or both +inf"));
+  EXPECT_THAT(message({inf, 140000.0}), HasSubstr("both finite or both +inf"));
+  EXPECT_THAT(message({nan, 140000.0}), HasSubstr("AtmosphereTop.fade_start"));
+  EXPECT_THAT(message({120000.0, nan}), HasSubstr("AtmosphereTop.top"));
+  EXPECT_THAT(message({-inf, 140000.0}), HasSubstr("AtmosphereTop.fade_start"));
+  EXPECT_THAT(message({-6000.0, 140000.0}), HasSubstr("at least -5000 m"));
+  EXPECT_EQ(message({inf, inf}), "no exception");
+  EXPECT_EQ(message({120000.0, 140000.0}), "no exception");
+}
+
+TEST(AtmosphereTop, TheReportIsOfTheFitWithoutItsTop) {
+  const AtmosphereFitReport a = Fit().Report(100000.0, 200000.0);
+  const AtmosphereFitReport b = TopFit().Report(100000.0, 200000.0);
+  EXPECT_EQ(a.density.max_relative_error, b.density.max_relative_error);
+  EXPECT_EQ(a.pressure.max_relative_error, b.pressure.max_relative_error);
+  EXPECT_LT(b.density.max_relative_error, 1e-5);
 }
 
 }  // namespace
