@@ -399,8 +399,10 @@ L += ["", "## Table 5: conditions at POI (upper-stage separation)", "",
       "| severe, 6-DOF | %.1f | %.0f | %.0f | %.2f | %.2f |" % (w6["max_q_psf"], w6["max_qalpha_psf_deg"], w6["max_qbeta_psf_deg"], w6["max_alpha_deg"], w6["max_deflection_deg"]),
       "| calm, 3-DOF | %.1f | %.0f | %.0f | - | - |" % (c["max_q_psf"], c["max_qalpha_psf_deg"], c["max_qbeta_psf_deg"]),
       "| severe, 3-DOF | %.1f | %.0f | %.0f | - | - |" % (w["max_q_psf"], w["max_qalpha_psf_deg"], w["max_qbeta_psf_deg"]),
-      "", "max alpha is over the whole flight after 10 s: the largest values come in stages I and II,",
-      "where q is zero and the angle is meaningless for loads.",
+      "", "max alpha is over the flight after 10 s where q is above zero, that is below the",
+      "atmosphere's top at 140 km (docs/models.md); above it the angle means nothing for loads.",
+      "(Before the top, when q fell off with the 1976 density to 1000 km, the largest values came",
+      "in stages I and II at q below 0.01 Pa: 16.4 and 16.5 deg in 6-DOF.)",
       ]
 table6_lines, table6_rows = table6_section(table6, c6["margin_lb"] - c["margin_lb"])
 L += table6_lines
@@ -430,11 +432,14 @@ nave_points = [("nominal", "mission's", "calm", "data/winds/calm.csv", None),
                 "data/controls/optimum_6dof_severe.json")]
 if args.quick:
     nave_points = nave_points[:2]
-nave_runs = [(name, "6-DOF", controls, wind, partials("6dof", wind_file, file))
+# The sweep of the unit test (tests/unit/targeting/nave_partials_test.cc): four steps, since the
+# park-orbit semi-major-axis rows scatter by 1e-5 from step to step.
+SWEEP = "0.1,0.03,0.01,0.001"
+nave_runs = [(name, "6-DOF", controls, wind, partials("6dof", wind_file, file, SWEEP))
              for name, controls, wind, wind_file, file in nave_points]
 if args.quick:
     nave_runs.append(("3-DOF nominal", "3-DOF", "mission's", "calm",
-                      partials("3dof", "data/winds/calm.csv")))
+                      partials("3dof", "data/winds/calm.csv", None, SWEEP)))
 else:
     # The severe optimum lies next to a jump of the flight (see below): the same point with
     # steps below it.
@@ -442,7 +447,7 @@ else:
                       partials("6dof", "data/winds/severe.csv",
                                "data/controls/optimum_6dof_severe.json", "1e-4,1e-5,1e-6,1e-7")))
     nave_runs.append(("3-DOF nominal", "3-DOF", "mission's", "calm",
-                      partials("3dof", "data/winds/calm.csv")))
+                      partials("3dof", "data/winds/calm.csv", None, SWEEP)))
 L += ["", "## NAVE partials against central differences (check)", "",
       "`titan-top partials`: the variational pass (forward-mode jets through the same RKL3 stages,",
       "the exact derivative of the discrete map; located event times as the locator found them;",
@@ -452,8 +457,8 @@ L += ["", "## NAVE partials against central differences (check)", "",
       "the stage I aim (radius, radius rate) and the stage II cutoff's true anomaly (rows NAVE does",
       "not cover, those of a flight that missed its cutoff, `titan-top jacobian --method nave`",
       "leaves null and lists). Each entry is compared",
-      "with central differences of the same problem at relative steps 0.1, 0.01 and 0.001 of the",
-      "control's scale: it agrees when its best relative difference is below 1e-5, or, where the",
+      "with central differences of the same problem at relative steps 0.1, 0.03, 0.01 and 0.001 of",
+      "the control's scale: it agrees when its best relative difference is below 1e-5, or, where the",
       "differences are noise-limited (tiny cross partials, the guidance's own convergence",
       "tolerance), when it lies within their spread over the steps. The park-orbit rows are",
       "near-cancellations (the guidance steers the orbit onto its target, so the semi-major axis's",
@@ -462,7 +467,7 @@ L += ["", "## NAVE partials against central differences (check)", "",
       "never in the headline figures.", "",
       "Four 6-DOF points: the nominal (the mission's controls, calm), the same controls in the",
       "severe wind, and the 6-DOF optima in calm and in severe wind (`data/controls/`, made by",
-      "`titan-top optimize --json`, see its README), all at the steps 0.1, 0.01 and 0.001; the",
+      "`titan-top optimize --json`, see its README), all at the steps 0.1, 0.03, 0.01 and 0.001; the",
       "severe optimum once more at the steps 1e-4 to 1e-7, and the 3-DOF nominal.%s" % (
           " **Quick run**: the points at the mission's controls only." if args.quick else ""), "",
       "An entry whose central differences grow tenfold with every tenfold smaller step (as 1/h)",
