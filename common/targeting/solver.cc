@@ -16,6 +16,11 @@
 namespace titan::targeting {
 namespace {
 
+// Failed trial points in a row after which the solve ends (kFailure). SLSQP's line search
+// halves its step after an infinite objective and accepts its eleventh trial whatever it is, so
+// fewer than ten: the solve never goes on from a failed point.
+constexpr int kMaxFailedTrials = 8;
+
 // One point the solver asked for (finite-difference points are not entries).
 struct Entry {
   Eigen::VectorXd x;  // [control units]
@@ -27,6 +32,10 @@ struct Entry {
   double worst_ratio = 0.0;       // max_i violation_i / tolerance_i [-]
   int worst_constraint = -1;
   bool feasible = true;
+  //! The flight at this point failed (a trial point of the line search): `failure` says why. The
+  //! solver sees an infinite objective there, a rejected step (see solver.h).
+  bool failed = false;
+  std::string failure;
 };
 
 // One scaled NLopt row: weight * sign * (c_constraint - bound).
@@ -114,6 +123,8 @@ class Session {
   const Entry* best_ = nullptr;
   const Entry* last_iterate_ = nullptr;  // the entry of the latest iteration
   int evaluations_ = 0;
+  int failed_trials_ = 0;    // trial points whose evaluation failed (all of them)
+  int failed_in_a_row_ = 0;  // since the last point that did not
   bool have_gradient_point_ = false;
   std::vector<double> last_gradient_u_;
   int iteration_ = 0;
@@ -220,9 +231,22 @@ Entry* Session::Value(const double* u) {
     s.precision(17);
     s << "evaluation failed (after iteration " << iteration_ << ") at x = ["
       << e.x.transpose().format(Eigen::IOFormat(Eigen::FullPrecision, 0, ", ")) << "]: " << why;
-    Stop(Halt::kFailure, s.str());
-    return nullptr;
+    // Past the seed a failed point is a rejected trial step (an infinite objective, which the
+    // line search answers with a shorter step), up to kMaxFailedTrials in a row.
+    if (cache_.empty() || options_.algorithm != SolverOptions::kSlsqp ||
+        ++failed_in_a_row_ > kMaxFailedTrials) {
+      Stop(Halt::kFailure, failed_in_a_row_ > kMaxFailedTrials
+                               ? s.str() + " (" + std::to_string(kMaxFailedTrials) +
+                                     " failed trial points in a row before it)"
+                               : s.str());
+      return nullptr;
+    }
+    ++failed_trials_;
+    e.failed = true;
+    e.failure = s.str();
+    return &cache_.emplace(std::move(key), std::move(e)).first->second;
   }
+  failed_in_a_row_ = 0;
   Classify(&e);
   Entry* stored = &cache_.emplace(std::move(key), std::move(e)).first->second;
   if (best_ == nullptr || Better(*stored, *best_)) best_ = stored;
@@ -327,7 +351,7 @@ double Session::ObjectiveCallback(unsigned /*n*/, const double* u, double* grad,
   try {
     if (s->Poll()) return HUGE_VAL;
     Entry* e = s->Value(u);
-    if (e == nullptr) return HUGE_VAL;
+    if (e == nullptr || e->failed) return HUGE_VAL;
     if (grad != nullptr) {
       if (!s->Gradient(u, e)) return HUGE_VAL;
       for (int j = 0; j < s->n_; ++j) {
@@ -346,7 +370,7 @@ void Session::RowsCallback(const std::vector<Row>& rows, double* result, const d
   try {
     if (!Poll()) {
       Entry* e = Value(u);
-      if (e != nullptr && (grad == nullptr || Gradient(u, e))) {
+      if (e != nullptr && !e->failed && (grad == nullptr || Gradient(u, e))) {
         FillRows(rows, *e, result, grad);
         return;
       }
@@ -380,6 +404,7 @@ const Entry* Session::Result() const {
 
 void Session::Finish(SolverSummary* summary) const {
   summary->evaluations = evaluations_;
+  summary->failed_trial_points = failed_trials_;
   summary->iterations = iteration_;
   summary->history = history_;
   summary->wall_s = Now();
@@ -416,7 +441,7 @@ SolverSummary Session::Run() {
       ComputeScaling(seed->d_objective, seed->d_constraints, scale_, options_.scale_constraints,
                      options_.scale_objective);
   weight_ = scaling.constraint_weight;
-  objective_weight_ = scaling.objective_weight;
+  objective_weight_ = scaling.objective_weight * options_.objective_scale;
   for (int i = 0; i < m_; ++i) {
     const double own = problem_.constraints()[static_cast<std::size_t>(i)].tolerance;
     tolerance_(i) = own > 0.0 ? own : options_.constraint_tolerance / weight_(i);
@@ -555,6 +580,9 @@ bool SolverOptions::Validate(std::string* why) const {
   if (!std::isfinite(constraint_tolerance) || !(constraint_tolerance > 0.0)) {
     return fail("constraint_tolerance", "must be finite and > 0", constraint_tolerance);
   }
+  if (!std::isfinite(objective_scale) || !(objective_scale > 0.0)) {
+    return fail("objective_scale", "must be finite and > 0", objective_scale);
+  }
   std::string fd_why;
   if (!gradients.Validate(&fd_why)) {
     if (why != nullptr) *why = "SolverOptions.gradients: " + fd_why;
@@ -586,7 +614,11 @@ std::string SolverSummary::BriefReport() const {
   s.precision(10);
   s << TerminationName(termination) << ": objective " << at_x.objective << ", max violation "
     << max_violation << (feasible ? " (feasible)" : " (infeasible)") << ", " << iterations
-    << " iterations, " << evaluations << " evaluations; " << termination_message;
+    << " iterations, " << evaluations << " evaluations";
+  if (failed_trial_points > 0) {
+    s << " (" << failed_trial_points << " failed trial points, rejected as steps)";
+  }
+  s << "; " << termination_message;
   return s.str();
 }
 

@@ -4,8 +4,8 @@
 //
 // Scaling (scaling.h): the solver works in u = (x - seed) / scale with the constraints
 // multiplied by row weights normalising the constraint Jacobian at the seed and the objective
-// by 1 / ||d objective / du|| at the seed. The seed's Jacobian is computed before the solver
-// starts (it is cached and reused by the solver's first gradient request).
+// by objective_scale / ||d objective / du|| at the seed. The seed's Jacobian is computed before
+// the solver starts (it is cached and reused by the solver's first gradient request).
 //
 // Constraints to NLopt (all at once through vector-valued constraints): lower == upper: one
 // equality w (c - lower) = 0; both bounds finite and different: two inequalities
@@ -33,10 +33,17 @@
 // points which spend the tolerance on a higher objective over the converged iterate.) Its
 // evaluation is returned (always cached).
 //
+// Failed trial points (SLSQP): past the seed, a point whose evaluation fails (ok false, a
+// non-finite value, an exception: a flight whose guidance has no solution, say) is a rejected
+// step: the solver sees an infinite objective there, and SLSQP's line search tries a shorter
+// step along the same direction. They are counted (SolverSummary::failed_trial_points), never a
+// result. Nine in a row, a failure at the seed, or any with kAuglagLbfgs end the solve.
+//
 // Termination: stop_requested (polled in every callback) -> kStopped; max_time_s (NLopt's
 // maxtime, plus this code's own check against the caller's clock in every callback) ->
-// kMaxTime; iteration limit -> kMaxIterations; an evaluation or Jacobian failure, or an
-// exception thrown by the problem -> kFailure with its message. Otherwise NLopt's end
+// kMaxTime; iteration limit -> kMaxIterations; an evaluation failure that is not a rejected
+// trial point (above), a Jacobian failure, or an exception thrown by the problem's derivatives
+// -> kFailure with its message. Otherwise NLopt's end
 // (success, ftol, xtol, roundoff-limited, NLopt failure) -> kConverged if the result point is
 // feasible, kInfeasible if not; except an NLopt failure or invalid-argument at a feasible
 // point -> kFailure. No NLopt exception escapes Solve.
@@ -80,8 +87,14 @@ struct SolverOptions {
   double xtol_rel = 1e-8;
   //! Feasibility tolerance of the scaled constraints [-], > 0 (see ConstraintInfo::tolerance)
   double constraint_tolerance = 1e-6;
-  bool scale_constraints = true;       //!< row weights (false: weight 1, the raw units)
-  bool scale_objective = true;         //!< objective weight (false: 1)
+  bool scale_constraints = true;  //!< row weights (false: weight 1, the raw units)
+  bool scale_objective = true;    //!< objective weight (false: 1)
+  //! Multiplies the objective's weight (finite, > 0): the scaled objective's gradient at the
+  //! seed has this norm (with scale_objective). The SQP's quasi-Newton matrix starts as the
+  //! identity, so this sets its first steps against the curvature. 20: measured on the bundled
+  //! mission's four benchmark optimisations (docs/benchmarks.md, "What the iteration count
+  //! answers to"); a calibration, not a derived value.
+  double objective_scale = 20.0;
   FiniteDifferenceOptions gradients;   //!< finite differences when not using the problem's
   bool use_problem_gradients = false;  //!< use EvaluateWithGradients (needs HasGradients())
   //! With use_problem_gradients: every point by Evaluate, and the derivatives by
@@ -109,6 +122,7 @@ struct SolverSummary {
   Evaluation at_x;                       //!< the problem's evaluation at x
   int iterations = 0;                    //!< last iteration number reached
   int evaluations = 0;                   //!< problem evaluations (trajectories), all of them
+  int failed_trial_points = 0;           //!< of which trial points that failed (rejected steps)
   double wall_s = 0.0;                   //!< duration [s] (0 without clock_s)
   std::vector<IterationReport> history;  //!< every iteration report, iteration 0 first
   //! 2-norm condition number of the constraint Jacobian at the seed in raw units (dc/dx) and

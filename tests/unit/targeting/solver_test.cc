@@ -313,17 +313,104 @@ class FailsAbove : public Hs071 {
 };
 
 TEST(Solve, FailingEvaluationIsAFailureWithItsMessage) {
+  // The optimum (x3 = 3.82) lies where the evaluation fails: the trial points there are
+  // rejected steps, the result is a point that was evaluated, and the solve does not converge.
   FailsAbove p;
   const SolverSummary s = Solve(p, Hs071::Seed(), SolverOptions{});
-  EXPECT_EQ(s.termination, SolverSummary::kFailure) << s.BriefReport();
-  EXPECT_THAT(s.termination_message, HasSubstr("stage II burnout before orbit"));
+  EXPECT_NE(s.termination, SolverSummary::kConverged) << s.BriefReport();
+  EXPECT_GE(s.failed_trial_points, 1);
   EXPECT_EQ(s.x.size(), 4);
-  EXPECT_TRUE(s.at_x.ok);  // the best point evaluated before the failure
+  EXPECT_TRUE(s.at_x.ok);  // the best point evaluated
+  EXPECT_GE(s.x(2), 4.2);
   // At the seed itself:
   const SolverSummary at_seed = Solve(p, Eigen::Vector4d(1, 5, 4, 1), SolverOptions{});
   EXPECT_EQ(at_seed.termination, SolverSummary::kFailure);
   EXPECT_THAT(at_seed.termination_message,
               AllOf(HasSubstr("at the seed"), HasSubstr("stage II burnout before orbit")));
+}
+
+// Maximise -(x - 3)^2 on [0, 10] from x = 0, where the flight fails above x = 4: the first SQP
+// step (the quasi-Newton matrix starts as the identity, the scaled gradient has norm 20) lands
+// in the failing region.
+class ParabolaFailingAbove : public AnalyticProblem {
+ public:
+  explicit ParabolaFailingAbove(double fail_above)
+      : AnalyticProblem({{"x", 0.0, 10.0, 1.0}}, {}), fail_above_(fail_above) {}
+  Evaluation Evaluate(const Eigen::VectorXd& x) const override {
+    if (x(0) > fail_above_) {
+      Evaluation e;
+      e.ok = false;
+      e.message = "stage I guidance has no solution";
+      return e;
+    }
+    return AnalyticProblem::Evaluate(x);
+  }
+  void Value(const Eigen::VectorXd& x, double* f, Eigen::VectorXd* /*c*/) const override {
+    *f = -(x(0) - 3.0) * (x(0) - 3.0);
+  }
+  void Gradient(const Eigen::VectorXd& x, Eigen::VectorXd* df,
+                Eigen::MatrixXd* /*dc*/) const override {
+    (*df)(0) = -2.0 * (x(0) - 3.0);
+  }
+
+ private:
+  double fail_above_;
+};
+
+TEST(Solve, AFailedTrialPointIsARejectedStep) {
+  ParabolaFailingAbove p(4.0);
+  const SolverSummary s = Solve(p, Eigen::VectorXd::Zero(1), SolverOptions{});
+  EXPECT_EQ(s.termination, SolverSummary::kConverged) << s.BriefReport();
+  EXPECT_NEAR(s.x(0), 3.0, 1e-4);
+  EXPECT_GE(s.failed_trial_points, 1);
+  EXPECT_THAT(s.BriefReport(), HasSubstr("failed trial points, rejected as steps"));
+  // Every point the solver kept in its history was evaluated.
+  for (const IterationReport& r : s.history) EXPECT_LE(r.x(0), 4.0);
+  // The same problem without the failing region takes the step the line search cut back.
+  ParabolaFailingAbove whole(11.0);
+  const SolverSummary w = Solve(whole, Eigen::VectorXd::Zero(1), SolverOptions{});
+  EXPECT_EQ(w.termination, SolverSummary::kConverged);
+  EXPECT_EQ(w.failed_trial_points, 0);
+  EXPECT_NEAR(w.x(0), 3.0, 1e-4);
+}
+
+TEST(Solve, FailedTrialPointsInARowEndTheSolve) {
+  // Everything past the seed fails: nine trial points, then the solve ends with the reason
+  // (analytic derivatives: no difference point probes the failing side at the seed).
+  ParabolaFailingAbove p(0.0);
+  p.set_gradients(true);
+  SolverOptions slsqp;
+  slsqp.use_problem_gradients = true;
+  const SolverSummary s = Solve(p, Eigen::VectorXd::Zero(1), slsqp);
+  EXPECT_EQ(s.termination, SolverSummary::kFailure) << s.BriefReport();
+  EXPECT_THAT(s.termination_message, AllOf(HasSubstr("stage I guidance has no solution"),
+                                           HasSubstr("8 failed trial points in a row")));
+  EXPECT_EQ(s.failed_trial_points, 8);
+  EXPECT_EQ(s.x(0), 0.0);  // the seed, the only point evaluated
+  EXPECT_TRUE(s.at_x.ok);
+  // The augmented Lagrangian has no such line search: its first failed point ends it.
+  SolverOptions auglag = slsqp;
+  auglag.algorithm = SolverOptions::kAuglagLbfgs;
+  const SolverSummary a = Solve(p, Eigen::VectorXd::Zero(1), auglag);
+  EXPECT_EQ(a.termination, SolverSummary::kFailure) << a.BriefReport();
+  EXPECT_EQ(a.failed_trial_points, 0);
+}
+
+TEST(Solve, TheObjectiveScaleSetsTheFirstStep) {
+  // The first trial point is seed + objective_scale (the gradient's direction, the identity
+  // as the quasi-Newton matrix) within the bounds: 1 here, 10 (the bound) with the default.
+  for (const double scale : {1.0, 20.0}) {
+    ParabolaFailingAbove p(11.0);
+    p.set_gradients(true);
+    SolverOptions o;
+    o.use_problem_gradients = true;
+    o.objective_scale = scale;
+    const SolverSummary s = Solve(p, Eigen::VectorXd::Zero(1), o);
+    EXPECT_EQ(s.termination, SolverSummary::kConverged) << s.BriefReport();
+    ASSERT_GE(p.points().size(), 2u);
+    EXPECT_NEAR(p.points()[1](0), std::min(scale, 10.0), 1e-9) << scale;
+    EXPECT_NEAR(s.objective_weight, scale / 6.0, 1e-12);  // |d objective / dx| = 6 at the seed
+  }
 }
 
 // Incompatible bounds 3 <= x1 + x2 and x1 + x2 <= 1 (written as two constraints).
@@ -374,6 +461,13 @@ TEST(Solve, RejectsBadOptions) {
   o = SolverOptions{};
   o.constraint_tolerance = 0;
   expect(o, "SolverOptions.constraint_tolerance");
+  o = SolverOptions{};
+  o.objective_scale = 0;
+  expect(o, "SolverOptions.objective_scale");
+  o.objective_scale = std::nan("");
+  expect(o, "SolverOptions.objective_scale");
+  o.objective_scale = HUGE_VAL;
+  expect(o, "SolverOptions.objective_scale");
   o = SolverOptions{};
   o.gradients.threads = 0;
   expect(o, "SolverOptions.gradients: FiniteDifferenceOptions.threads");
