@@ -91,10 +91,11 @@ struct SolverOptions {
   bool scale_objective = true;    //!< objective weight (false: 1)
   //! Multiplies the objective's weight (finite, > 0): the scaled objective's gradient at the
   //! seed has this norm (with scale_objective). The SQP's quasi-Newton matrix starts as the
-  //! identity, so this sets its first steps against the curvature. 20: measured on the bundled
-  //! mission's four benchmark optimisations (docs/benchmarks.md, "What the iteration count
-  //! answers to"); a calibration, not a derived value.
-  double objective_scale = 20.0;
+  //! identity, so this sets its first steps against the curvature. docs/benchmarks.md ("What
+  //! the iteration count answers to") measures 20 on the bundled optimisations: fewer
+  //! iterations and higher optima, but other optima of the classical 3-DOF form too; 1 stays
+  //! the default until those are understood.
+  double objective_scale = 1.0;
   FiniteDifferenceOptions gradients;   //!< finite differences when not using the problem's
   bool use_problem_gradients = false;  //!< use EvaluateWithGradients (needs HasGradients())
   //! With use_problem_gradients: every point by Evaluate, and the derivatives by

@@ -329,9 +329,9 @@ TEST(Solve, FailingEvaluationIsAFailureWithItsMessage) {
               AllOf(HasSubstr("at the seed"), HasSubstr("stage II burnout before orbit")));
 }
 
-// Maximise -(x - 3)^2 on [0, 10] from x = 0, where the flight fails above x = 4: the first SQP
-// step (the quasi-Newton matrix starts as the identity, the scaled gradient has norm 20) lands
-// in the failing region.
+// Maximise -(x - 3)^2 on [0, 10] from x = 0, where the flight fails above x = 4: with an
+// objective scale of 20 the first SQP step (the quasi-Newton matrix starts as the identity, the
+// scaled gradient has norm 20) lands in the failing region.
 class ParabolaFailingAbove : public AnalyticProblem {
  public:
   explicit ParabolaFailingAbove(double fail_above)
@@ -359,7 +359,9 @@ class ParabolaFailingAbove : public AnalyticProblem {
 
 TEST(Solve, AFailedTrialPointIsARejectedStep) {
   ParabolaFailingAbove p(4.0);
-  const SolverSummary s = Solve(p, Eigen::VectorXd::Zero(1), SolverOptions{});
+  SolverOptions o;
+  o.objective_scale = 20.0;  // the first step from 0 to the bound 10, into the failing region
+  const SolverSummary s = Solve(p, Eigen::VectorXd::Zero(1), o);
   EXPECT_EQ(s.termination, SolverSummary::kConverged) << s.BriefReport();
   EXPECT_NEAR(s.x(0), 3.0, 1e-4);
   EXPECT_GE(s.failed_trial_points, 1);
@@ -368,7 +370,7 @@ TEST(Solve, AFailedTrialPointIsARejectedStep) {
   for (const IterationReport& r : s.history) EXPECT_LE(r.x(0), 4.0);
   // The same problem without the failing region takes the step the line search cut back.
   ParabolaFailingAbove whole(11.0);
-  const SolverSummary w = Solve(whole, Eigen::VectorXd::Zero(1), SolverOptions{});
+  const SolverSummary w = Solve(whole, Eigen::VectorXd::Zero(1), o);
   EXPECT_EQ(w.termination, SolverSummary::kConverged);
   EXPECT_EQ(w.failed_trial_points, 0);
   EXPECT_NEAR(w.x(0), 3.0, 1e-4);
@@ -398,7 +400,7 @@ TEST(Solve, FailedTrialPointsInARowEndTheSolve) {
 
 TEST(Solve, TheObjectiveScaleSetsTheFirstStep) {
   // The first trial point is seed + objective_scale (the gradient's direction, the identity
-  // as the quasi-Newton matrix) within the bounds: 1 here, 10 (the bound) with the default.
+  // as the quasi-Newton matrix) within the bounds: 1 with the default, 10 (the bound) with 20.
   for (const double scale : {1.0, 20.0}) {
     ParabolaFailingAbove p(11.0);
     p.set_gradients(true);
