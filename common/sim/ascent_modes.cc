@@ -20,6 +20,14 @@ const env::AtmosphereFit& SharedAtmosphere() {
   return fit;
 }
 
+dynamics::AirData SampleAirData(const dynamics::AirData& air, dynamics::AirDataInputs in,
+                                const env::WindProfile* wind) {
+  if (!air.above_top) return air;
+  in.geodetic_angles = false;  // as the flights' own: the height alone
+  in.skip_above_top = false;
+  return dynamics::ComputeAirData(in, SharedAtmosphere(), wind);
+}
+
 double HeatingRate(const dynamics::AirData& air) {
   return 0.5 * air.atmosphere.density * air.airspeed * air.airspeed * air.airspeed;
 }

@@ -47,6 +47,12 @@ inline constexpr environment::AtmosphereTop kFlightAtmosphereTop{120.0e3, 140.0e
 //! afterwards; thread-safe start).
 const environment::AtmosphereFit& SharedAtmosphere();
 
+//! The air data a sample reports: `air` (from the equations of motion at the inputs `in`) itself,
+//! or, where those skipped them above the atmosphere's top (AirData::above_top), the full
+//! computation at the same inputs (with the shared atmosphere; q is 0 there either way).
+dynamics::AirData SampleAirData(const dynamics::AirData& air, dynamics::AirDataInputs in,
+                                const environment::WindProfile* wind);
+
 //! Free-molecular heating rate 0.5 rho V^3 [W/m^2] (the fairing-separation criterion).
 double HeatingRate(const dynamics::AirData& air);
 

@@ -153,14 +153,8 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
   FlightSample Sample(double t, const Eigen::VectorXd& x) const {
     const Evaluation& e = CachedEvaluate(t, x);
-    // Above the atmosphere's top the equations of motion skip the air data: a sample has them
-    // all (q is 0 there either way).
-    const dynamics::AirData full =
-        e.air.above_top ? dynamics::ComputeAirData({x.head<3>(), x.segment<3>(3), e.R_IB,
-                                                    modes_.EarthAngle(t), false, false},
-                                                   atmosphere_, wind_)
-                        : dynamics::AirData{};
-    const dynamics::AirData& air = e.air.above_top ? full : e.air;
+    const dynamics::AirData air =
+        SampleAirData(e.air, {x.head<3>(), x.segment<3>(3), e.R_IB, modes_.EarthAngle(t)}, wind_);
     FlightSample s;
     s.t = t;
     s.p_I = x.head<3>();
