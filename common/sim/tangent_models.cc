@@ -118,10 +118,9 @@ TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVec
                                      const env::WindProfile* wind) {
   TangentAirData out;
   const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
-  const TangentScalar radius = sqrt(p_I.squaredNorm());
-  if (radius.a - env::wgs84::kSemiMajorAxis > atmosphere.top().top) {
+  if (ValueOf(p_I).norm() - env::wgs84::kSemiMajorAxis > atmosphere.top().top) {
     out.above_top = true;
-    out.height = radius - env::wgs84::kSemiMajorAxis;
+    out.height = sqrt(p_I.squaredNorm()) - env::wgs84::kSemiMajorAxis;
     for (int i = 0; i < 3; ++i) out.R_IL(i, i) = TangentScalar(1.0);  // (zero jets elsewhere)
     out.dwind_dh_L = TangentVector3(TangentScalar(0.0), TangentScalar(0.0), TangentScalar(0.0));
     out.v_air_I = v_I - w_E.cross(p_I);
