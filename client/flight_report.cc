@@ -41,7 +41,11 @@ std::vector<util::OptionSpec> SolverLimitOptions(int default_max_iterations) {
           {"max-iterations", true,
            "iteration limit (default: " + std::to_string(default_max_iterations) + ")", "N"},
           {"fd-step", true,
-           "finite-difference step as a fraction of each control's scale (default: 1e-6)", "F"}};
+           "finite-difference step as a fraction of each control's scale (default: 1e-6)", "F"},
+          {"objective-scale", true,
+           "the scaled objective's gradient norm at the seed, which sets the SQP's first steps "
+           "(default: 1; docs/benchmarks.md measures 20)",
+           "K"}};
 }
 
 std::string ReadModelName(const util::CommandLine& cl) {
@@ -70,6 +74,10 @@ void ReadSolverLimits(const util::CommandLine& cl, int default_max_iterations,
   }
   options->max_iterations = static_cast<int>(cl.GetInt("max-iterations", default_max_iterations));
   if (options->max_iterations < 0) throw std::invalid_argument("option --max-iterations: >= 0");
+  options->objective_scale = cl.GetDouble("objective-scale", options->objective_scale);
+  if (!(options->objective_scale > 0.0) || !std::isfinite(options->objective_scale)) {
+    throw std::invalid_argument("option --objective-scale: must be finite and > 0");
+  }
 }
 
 util::Json NumberOrNull(double v) { return std::isfinite(v) ? util::Json(v) : util::Json(); }

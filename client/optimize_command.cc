@@ -129,6 +129,8 @@ int RunOptimize(int argc, const char* const* argv) {
     j["constraints"] = ConstraintRowsJson(constraint_rows);
     j["iterations"] = summary.iterations;
     j["evaluations"] = summary.evaluations;
+    j["failed_trial_points"] = summary.failed_trial_points;
+    j["objective_scale"] = options.objective_scale;
     j["gradients"] = gradients;
     if (nave) {
       const auto c = nave->counters();

@@ -84,6 +84,15 @@ add_test(NAME titan_top_optimize_rejects_unknown_seed COMMAND titan-top optimize
          ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_seed.json)
 set_tests_properties(titan_top_optimize_rejects_unknown_seed PROPERTIES
   PASS_REGULAR_EXPRESSION "controls\\[0\\] \\(pitch\\): unknown control .pitch.")
+# The objective scale reaches the solver (the JSON echoes it) and a bad one is refused by name.
+add_test(NAME titan_top_optimize_objective_scale
+         COMMAND titan-top optimize --max-iterations 1 --objective-scale 20 --json)
+set_tests_properties(titan_top_optimize_objective_scale PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"objective_scale\": 20[,}]")
+add_test(NAME titan_top_optimize_rejects_bad_objective_scale
+         COMMAND titan-top optimize --objective-scale 0)
+set_tests_properties(titan_top_optimize_rejects_bad_objective_scale PROPERTIES
+  PASS_REGULAR_EXPRESSION "option --objective-scale: must be finite and > 0")
 add_test(NAME titan_top_optimize_rejects_unknown_form COMMAND titan-top optimize --form loose)
 set_tests_properties(titan_top_optimize_rejects_unknown_form PROPERTIES
   PASS_REGULAR_EXPRESSION "option --form: 'loose' is not loads or classical")
