@@ -312,7 +312,7 @@ class FailsAbove : public Hs071 {
   }
 };
 
-TEST(Solve, FailingEvaluationIsAFailureWithItsMessage) {
+TEST(Solve, AFailingRegionIsRejectedStepsAndAFailingSeedAFailure) {
   // The optimum (x3 = 3.82) lies where the evaluation fails: the trial points there are
   // rejected steps, the result is a point that was evaluated, and the solve does not converge.
   FailsAbove p;
