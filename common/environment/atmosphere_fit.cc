@@ -300,14 +300,11 @@ AtmosphereState AtmosphereFit::EvaluateUnfaded(double altitude) const {
 
 AtmosphereState AtmosphereFit::Evaluate(double altitude) const {
   CheckAltitude(altitude);
+  AtmosphereState s = EvaluateUnfaded(altitude);
   if (altitude >= top_.top) {
     // Above the top: temperature and speed of sound of the standard, no air.
-    AtmosphereState s = EvaluateUnfaded(altitude);
     s.pressure = s.density = s.dpressure_dh = s.ddensity_dh = 0.0;
-    return s;
-  }
-  AtmosphereState s = EvaluateUnfaded(altitude);
-  if (altitude > top_.fade_start) {
+  } else if (altitude > top_.fade_start) {
     const Fade f = FadeAt(top_, altitude);
     s.dpressure_dh = f.value * s.dpressure_dh + f.slope * s.pressure;
     s.pressure *= f.value;
