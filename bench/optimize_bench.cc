@@ -73,23 +73,39 @@ void BM_JacobianCentral(benchmark::State& state) {
 BENCHMARK(BM_JacobianCentral)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The Jacobian and gradient by the variational pass (every constraint and the margin against
-// all 15 controls): two passes of 8 directions over the whole flight, one after the other (1)
-// or on two threads (2). Compare with BM_JacobianCentral (the same entries, 30 trajectories).
-void BM_JacobianNave(benchmark::State& state) {
+// all 15 controls) over the whole flight on N threads, the width chosen for them
+// (ChooseTangentWidth: one pass of 16 directions on one thread, two of 8 at once on two).
+// BM_JacobianNaveWidth/N/W: the same with the width W given. Compare with BM_JacobianCentral
+// (the same entries, 30 trajectories).
+void JacobianNave(benchmark::State& state, int width) {
   const Setup& s = Shared();
   const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
                                       &s.autopilot);
   const Eigen::VectorXd x = problem.Seed();
   const auto parallel = Threads(state.range(0));
-  int passes = 0;
+  tg::NavePartialsOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  options.width = width;
+  tg::NavePartials p;
   for (auto _ : state) {
-    const auto p = tg::ComputeNavePartials(problem, x, parallel);
-    passes = p.passes;
+    p = tg::ComputeNavePartials(problem, x, parallel, options);
     benchmark::DoNotOptimize(p.jacobian.data());
   }
-  state.counters["passes"] = passes;
+  state.counters["passes"] = p.passes;
+  state.counters["width"] = p.width;
+}
+void BM_JacobianNave(benchmark::State& state) { JacobianNave(state, 0); }
+void BM_JacobianNaveWidth(benchmark::State& state) {
+  JacobianNave(state, static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_JacobianNave)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_JacobianNaveWidth)
+    ->Args({1, 8})
+    ->Args({1, 16})
+    ->Args({2, 8})
+    ->Args({2, 16})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The stage 0 rows (max q, the q-alpha and q-beta aggregates, alpha at SRM separation) against
 // the stage 0 rate controls, the other controls held: the problem a stage 0 Jacobian by
@@ -142,9 +158,9 @@ class Stage0Problem final : public tg::Problem {
 };
 
 // The stage 0 block by the variational pass (NavePartialsOptions::stage0_only: the 12 stage 0
-// rate controls in two passes of at most 8 directions, the jets stopping after SRM separation;
-// the flight itself goes on to its end without them), one pass after the other (1) or on two
-// threads (2), 6-DOF calm at the mission's controls.
+// rate controls, the jets stopping after SRM separation; the flight itself goes on to its end
+// without them) on one thread (one pass of 16 directions) or two (two passes of at most 8 at
+// once), 6-DOF calm at the mission's controls.
 void BM_JacobianNaveStage0(benchmark::State& state) {
   const Setup& s = Shared();
   const tg::TrajectoryProblem problem(s.mission, s.loads, nullptr, tg::FlightModel::k6Dof, {},
@@ -153,6 +169,7 @@ void BM_JacobianNaveStage0(benchmark::State& state) {
   const auto parallel = Threads(state.range(0));
   tg::NavePartialsOptions options;
   options.stage0_only = true;
+  options.threads = static_cast<int>(state.range(0));
   int passes = 0;
   for (auto _ : state) {
     const auto p = tg::ComputeNavePartials(problem, x, parallel, options);
@@ -254,6 +271,7 @@ void BM_Optimize6DofSevereNave(benchmark::State& state) {
   state.counters["jacobians"] = counters.gradients;
   state.counters["kept"] = counters.kept;
   state.counters["passes"] = counters.passes;
+  state.counters["width"] = counters.width;
   state.counters["fallbacks"] = counters.fallbacks;
   state.counters["margin_lb"] = summary.at_x.objective / 0.45359237;
 }

@@ -41,10 +41,12 @@ struct JacobianAtPoint {
 
 JacobianAtPoint ByNave(const targeting::TrajectoryProblem& problem, const Eigen::VectorXd& x,
                        int threads) {
-  // One thread per pass (two for the bundled problem); at most `threads` at a time.
+  // One thread per pass, at most `threads` at a time, the width chosen for them.
   targeting::FiniteDifferenceOptions::ParallelFor parallel;
   if (threads > 1) parallel = targeting::ThreadPerTaskExecutor(threads);
-  const targeting::NavePartials p = targeting::ComputeNavePartials(problem, x, parallel);
+  targeting::NavePartialsOptions options;
+  options.threads = threads;
+  const targeting::NavePartials p = targeting::ComputeNavePartials(problem, x, parallel, options);
   JacobianAtPoint out;
   out.constraints = p.constraints;
   out.objective = p.objective;

@@ -137,6 +137,7 @@ int RunOptimize(int argc, const char* const* argv) {
       j["nave_jacobians"] = c.gradients;
       j["nave_jacobians_kept"] = c.kept;
       j["nave_passes"] = c.passes;
+      j["nave_width"] = c.width;
       j["nave_fallbacks"] = c.fallbacks;
       j["nave_fallback_trajectories"] = c.fallback_evaluations;
     }
@@ -161,8 +162,9 @@ int RunOptimize(int argc, const char* const* argv) {
       const auto c = nave->counters();
       std::printf(
           "NAVE: %d Jacobians (%d kept from the passes of the point's value) from %d "
-          "variational passes; %d points by central differences (%d trajectories)\n\n",
-          c.gradients, c.kept, c.passes, c.fallbacks, c.fallback_evaluations);
+          "variational passes of %d directions; %d points by central differences (%d "
+          "trajectories)\n\n",
+          c.gradients, c.kept, c.passes, c.width, c.fallbacks, c.fallback_evaluations);
     }
     std::printf("%-26s %14s %14s %14s %14s  %s\n", "control", "seed", "value", "lower", "upper",
                 "unit");

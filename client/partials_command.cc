@@ -102,7 +102,10 @@ int RunPartials(int argc, const char* const* argv) {
   targeting::FiniteDifferenceOptions::ParallelFor parallel;
   if (threads > 1) parallel = targeting::ThreadPerTaskExecutor(threads);
   auto start = std::chrono::steady_clock::now();
-  const targeting::NavePartials nave = targeting::ComputeNavePartials(problem, x, parallel);
+  targeting::NavePartialsOptions nave_options;
+  nave_options.threads = threads;
+  const targeting::NavePartials nave =
+      targeting::ComputeNavePartials(problem, x, parallel, nave_options);
   const double nave_s = Since(start);
   start = std::chrono::steady_clock::now();
   const targeting::PartialCheck check = targeting::CheckNavePartials(problem, x, nave, steps, base);
@@ -115,6 +118,7 @@ int RunPartials(int argc, const char* const* argv) {
     j["model"] = model_name;
     j["wind"] = inputs.wind_file;
     j["nave_passes"] = nave.passes;
+    j["nave_width"] = nave.width;
     j["nave_s"] = nave_s;
     j["central_trajectories"] = check.evaluations;
     j["central_s"] = central_s;
@@ -165,8 +169,10 @@ int RunPartials(int argc, const char* const* argv) {
         check.entries.size(), check.within_relative, targeting::PartialCheck::kAgreement,
         check.worst_relative, check.within_spread, check.within_loose,
         targeting::PartialCheck::kLooseAgreement, check.worst_loose, disagree);
-    std::printf("NAVE: %d passes in %.3f s; central differences: %d trajectories in %.3f s\n",
-                nave.passes, nave_s, check.evaluations, central_s);
+    std::printf(
+        "NAVE: %d passes of %d directions in %.3f s; central differences: %d trajectories in "
+        "%.3f s\n",
+        nave.passes, nave.width, nave_s, check.evaluations, central_s);
   }
   return disagree == 0 ? 0 : 1;
 }

@@ -702,9 +702,13 @@ Eigen::Vector3d ThrustDirection(const SteeringParameters& parameters, double t) 
 
 namespace {
 
-Eigen::Vector3d Values(const SteeringJet3& v) { return {v.x().a, v.y().a, v.z().a}; }
+template <int W>
+Eigen::Vector3d Values(const SteeringJet3<W>& v) {
+  return {v.x().a, v.y().a, v.z().a};
+}
 
-SteeringParameters Values(const TangentSteeringParameters& p) {
+template <int W>
+SteeringParameters Values(const TangentSteeringParameters<W>& p) {
   SteeringParameters out;
   out.lambda_I = Values(p.lambda_I);
   out.lambda_dot_I = Values(p.lambda_dot_I);
@@ -717,54 +721,57 @@ SteeringParameters Values(const TangentSteeringParameters& p) {
 
 }  // namespace
 
-IterationState<SteeringJet> ConstantState(const IterationState<double>& z) {
-  IterationState<SteeringJet> out;
+template <int W>
+IterationState<SteeringJet<W>> ConstantState(const IterationState<double>& z) {
+  IterationState<SteeringJet<W>> out;
   for (int i = 0; i < kIterationStateSize; ++i) StateEntry(out, i) = StateEntry(z, i);
   return out;
 }
 
 // The inputs' values alone (no derivatives).
-SolveInputs<SteeringJet> ValuesOnly(const SolveInputs<SteeringJet>& in) {
-  SolveInputs<SteeringJet> out = in;
-  for (SteeringJet* j : {&out.aim.radius, &out.aim.radius_rate, &out.aim.speed, &out.tau,
-                         &out.t_available, &out.horizontal_speed}) {
-    *j = SteeringJet(j->a);
+template <int W>
+SolveInputs<SteeringJet<W>> ValuesOnly(const SolveInputs<SteeringJet<W>>& in) {
+  SolveInputs<SteeringJet<W>> out = in;
+  for (SteeringJet<W>* j : {&out.aim.radius, &out.aim.radius_rate, &out.aim.speed, &out.tau,
+                            &out.t_available, &out.horizontal_speed}) {
+    *j = SteeringJet<W>(j->a);
   }
-  for (Vec3<SteeringJet>* v : {&out.r0, &out.v0, &out.g0}) {
-    for (int i = 0; i < 3; ++i) (*v)[i] = SteeringJet((*v)[i].a);
+  for (Vec3<SteeringJet<W>>* v : {&out.r0, &out.v0, &out.g0}) {
+    for (int i = 0; i < 3; ++i) (*v)[i] = SteeringJet<W>((*v)[i].a);
   }
   return out;
 }
 
 // The implicit-function derivative of the solve at its fixed point z* (the state its converged
 // iteration started from): with the iteration z' = F(z, x), dz = (I - F_z)^-1 F_x dx, F_z from
-// two passes of one iteration with the state seeded (8 entries each), F_x dx from one with the
+// passes of one iteration with the state seeded (W entries each), F_x dx from one with the
 // inputs' jets, and the law's parameters from one more iteration at (z*, dz). Four iterations in
-// jets instead of iterating the derivatives to convergence. False if an iteration at z* stops
-// (it did not in the double solve, so only at a degenerate point).
-bool FixedPointDerivative(const SolveInputs<SteeringJet>& in,
+// jets at width 8, three at 16, instead of iterating the derivatives to convergence. False if an
+// iteration at z* stops (it did not in the double solve, so only at a degenerate point).
+template <int W>
+bool FixedPointDerivative(const SolveInputs<SteeringJet<W>>& in,
                           const IterationState<double>& fixed_point,
-                          const SteeringSolverOptions& options, SolveOutcome<SteeringJet>* out) {
+                          const SteeringSolverOptions& options, SolveOutcome<SteeringJet<W>>* out) {
   constexpr int n = kIterationStateSize;
-  constexpr int w = math::kTangentWidth;
-  const SolveInputs<SteeringJet> values = ValuesOnly(in);
+  constexpr int w = W;
+  const SolveInputs<SteeringJet<W>> values = ValuesOnly(in);
   Eigen::Matrix<double, n, n> F_z;
   for (int block = 0; block < n; block += w) {
-    IterationState<SteeringJet> z = ConstantState(fixed_point);
+    IterationState<SteeringJet<W>> z = ConstantState<W>(fixed_point);
     for (int k = 0; k < w && block + k < n; ++k) StateEntry(z, block + k).v[k] = 1.0;
-    IterationOutcome<SteeringJet> it = Iterate(values, z, options);
+    IterationOutcome<SteeringJet<W>> it = Iterate(values, z, options);
     if (it.status != SolveStatus::kConverged) return false;
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < w && block + k < n; ++k) F_z(i, block + k) = StateEntry(it.next, i).v[k];
     }
   }
-  IterationOutcome<SteeringJet> it = Iterate(in, ConstantState(fixed_point), options);
+  IterationOutcome<SteeringJet<W>> it = Iterate(in, ConstantState<W>(fixed_point), options);
   if (it.status != SolveStatus::kConverged) return false;
   Eigen::Matrix<double, n, w> F_x;
   for (int i = 0; i < n; ++i) F_x.row(i) = StateEntry(it.next, i).v.transpose();
   const Eigen::Matrix<double, n, w> dz =
       math::PartialPivLuSolveFixed<n, w>(Eigen::Matrix<double, n, n>::Identity() - F_z, F_x);
-  IterationState<SteeringJet> z = ConstantState(fixed_point);
+  IterationState<SteeringJet<W>> z = ConstantState<W>(fixed_point);
   for (int i = 0; i < n; ++i) StateEntry(z, i).v = dz.row(i).transpose();
   // The law's parameters from (z*, dz); the predicted cutoff state is z* itself (a fixed point
   // of the iteration), with the derivatives dz.
@@ -780,11 +787,12 @@ bool FixedPointDerivative(const SolveInputs<SteeringJet>& in,
   return true;
 }
 
-TangentSteeringSolution SolveSteeringTangent(
-    const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
-    const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,
-    const TangentSteeringParameters& previous, bool burn_to_depletion,
-    const SteeringJet& burnout_time, const SteeringSolverOptions& options,
+template <int W>
+TangentSteeringSolution<W> SolveSteeringTangent(
+    const TangentStageAim<W>& aim, const SteeringJet<W>& t, const SteeringJet3<W>& p_I,
+    const SteeringJet3<W>& v_I, double thrust, const SteeringJet<W>& mass, double mass_flow,
+    double mu, const TangentSteeringParameters<W>& previous, bool burn_to_depletion,
+    const SteeringJet<W>& burnout_time, const SteeringSolverOptions& options,
     const SteeringSolveRecord* record) {
   StageAim aim_values;
   aim_values.radius = aim.radius.a;
@@ -795,10 +803,11 @@ TangentSteeringSolution SolveSteeringTangent(
   ValidateSteeringInputs("SolveSteeringTangent", aim_values, t.a, Values(p_I), Values(v_I),
                          performance, mu, Values(previous), burn_to_depletion, burnout_time.a,
                          options);
-  const SteeringJet tau = mass / mass_flow;
-  const AimOf<SteeringJet> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
-  const SolveInputs<SteeringJet> in = MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(),
-                                                 tau, burnout_time - t, mu, !burn_to_depletion);
+  const SteeringJet<W> tau = mass / mass_flow;
+  const AimOf<SteeringJet<W>> core_aim{aim.radius, aim.radius_rate, aim.speed, aim.orbit_normal_I};
+  const SolveInputs<SteeringJet<W>> in =
+      MakeInputs(core_aim, p_I, v_I, performance.ExhaustVelocity(), tau, burnout_time - t, mu,
+                 !burn_to_depletion);
   // The double solve: the flight's own of this cycle when kept at the same inputs.
   const SolveInputs<double> in_values =
       MakeInputs(AimOf<double>{aim.radius.a, aim.radius_rate.a, aim.speed.a, aim.orbit_normal_I},
@@ -812,7 +821,7 @@ TangentSteeringSolution SolveSteeringTangent(
   // A converged solve: the implicit-function derivative at its fixed point (what the flight's
   // partials see: the iteration count itself is a step function of the state). Otherwise the
   // derivatives of the iteration as executed.
-  SolveOutcome<SteeringJet> r;
+  SolveOutcome<SteeringJet<W>> r;
   if (d.status != SolveStatus::kConverged || !FixedPointDerivative(in, fixed_point, options, &r)) {
     r = SolveCore(in, options);
   }
@@ -828,14 +837,28 @@ TangentSteeringSolution SolveSteeringTangent(
     r.k.a = d.k;
     r.t_go.a = d.t_go;
   }
-  return ToSolution<TangentSteeringSolution>(r, t, previous);
+  return ToSolution<TangentSteeringSolution<W>>(r, t, previous);
 }
 
-SteeringJet3 TangentThrustDirection(const TangentSteeringParameters& parameters,
-                                    const SteeringJet& t) {
+template <int W>
+SteeringJet3<W> TangentThrustDirection(const TangentSteeringParameters<W>& parameters,
+                                       const SteeringJet<W>& t) {
   (void)ThrustDirection(Values(parameters), t.a);  // the checks
-  const SteeringJet3 u = parameters.lambda_I + parameters.lambda_dot_I * (t - parameters.t_ref);
+  const SteeringJet3<W> u = parameters.lambda_I + parameters.lambda_dot_I * (t - parameters.t_ref);
   return u / Norm(u);
 }
+
+// The code above for each width the pass is built for (sim/tangent.h).
+#define TITAN_INSTANTIATE_STEERING_TANGENT(W)                                                     \
+  template TangentSteeringSolution<W> SolveSteeringTangent(                                       \
+      const TangentStageAim<W>& aim, const SteeringJet<W>& t, const SteeringJet3<W>& p_I,         \
+      const SteeringJet3<W>& v_I, double thrust, const SteeringJet<W>& mass, double mass_flow,    \
+      double mu, const TangentSteeringParameters<W>& previous, bool burn_to_depletion,            \
+      const SteeringJet<W>& burnout_time, const SteeringSolverOptions& options,                   \
+      const SteeringSolveRecord* record);                                                         \
+  template SteeringJet3<W> TangentThrustDirection(const TangentSteeringParameters<W>& parameters, \
+                                                  const SteeringJet<W>& t);
+TITAN_FOR_EACH_TANGENT_WIDTH(TITAN_INSTANTIATE_STEERING_TANGENT)
+#undef TITAN_INSTANTIATE_STEERING_TANGENT
 
 }  // namespace titan::gnc

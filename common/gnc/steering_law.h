@@ -187,29 +187,34 @@ Eigen::Vector3d ThrustDirection(const SteeringParameters& parameters, double t);
 
 // ---- The solve in jets (the variational pass of the flights, sim/tangent.h) ---------------
 
-using SteeringJet = math::Jet<math::kTangentWidth>;
-using SteeringJet3 = Eigen::Matrix<SteeringJet, 3, 1>;
+template <int W>
+using SteeringJet = math::Jet<W>;
+template <int W>
+using SteeringJet3 = Eigen::Matrix<SteeringJet<W>, 3, 1>;
 
 //! SteeringParameters in jets.
+template <int W>
 struct TangentSteeringParameters {
-  SteeringJet3 lambda_I;      //!< [-]
-  SteeringJet3 lambda_dot_I;  //!< [1/s]
-  SteeringJet t_ref;          //!< [s]
-  SteeringJet t_solve;        //!< [s]
-  SteeringJet t_go;           //!< [s]
+  SteeringJet3<W> lambda_I;      //!< [-]
+  SteeringJet3<W> lambda_dot_I;  //!< [1/s]
+  SteeringJet<W> t_ref;          //!< [s]
+  SteeringJet<W> t_solve;        //!< [s]
+  SteeringJet<W> t_go;           //!< [s]
   bool valid = false;
 };
 
 //! StageAim with its radius, radius rate and speed in jets (speed's value NaN when free).
+template <int W>
 struct TangentStageAim {
-  SteeringJet radius;       //!< [m]
-  SteeringJet radius_rate;  //!< [m/s]
-  SteeringJet speed;        //!< [m/s]
+  SteeringJet<W> radius;       //!< [m]
+  SteeringJet<W> radius_rate;  //!< [m/s]
+  SteeringJet<W> speed;        //!< [m/s]
   Eigen::Vector3d orbit_normal_I = Eigen::Vector3d::UnitZ();
 };
 
+template <int W>
 struct TangentSteeringSolution {
-  TangentSteeringParameters parameters;  //!< previous unchanged unless converged
+  TangentSteeringParameters<W> parameters;  //!< previous unchanged unless converged
   SolveStatus status = SolveStatus::kNoSolution;
   int iterations = 0;
 };
@@ -222,15 +227,17 @@ struct TangentSteeringSolution {
 //! the values).
 //! record (if not null and kept from a solve at the same input values): that double solve,
 //! instead of solving again.
-TangentSteeringSolution SolveSteeringTangent(
-    const TangentStageAim& aim, const SteeringJet& t, const SteeringJet3& p_I,
-    const SteeringJet3& v_I, double thrust, const SteeringJet& mass, double mass_flow, double mu,
-    const TangentSteeringParameters& previous, bool burn_to_depletion,
-    const SteeringJet& burnout_time, const SteeringSolverOptions& options = {},
+template <int W>
+TangentSteeringSolution<W> SolveSteeringTangent(
+    const TangentStageAim<W>& aim, const SteeringJet<W>& t, const SteeringJet3<W>& p_I,
+    const SteeringJet3<W>& v_I, double thrust, const SteeringJet<W>& mass, double mass_flow,
+    double mu, const TangentSteeringParameters<W>& previous, bool burn_to_depletion,
+    const SteeringJet<W>& burnout_time, const SteeringSolverOptions& options = {},
     const SteeringSolveRecord* record = nullptr);
 
 //! ThrustDirection in jets.
-SteeringJet3 TangentThrustDirection(const TangentSteeringParameters& parameters,
-                                    const SteeringJet& t);
+template <int W>
+SteeringJet3<W> TangentThrustDirection(const TangentSteeringParameters<W>& parameters,
+                                       const SteeringJet<W>& t);
 
 }  // namespace titan::gnc

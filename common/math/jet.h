@@ -28,10 +28,15 @@
 #define TITAN_JET_INLINE inline
 #endif
 
+//! X(W) for each jet width the flights' variational pass is built for (sim/tangent.h): the
+//! explicit instantiations of the tangent code.
+#define TITAN_FOR_EACH_TANGENT_WIDTH(X) X(8) X(16)
+
 namespace titan::math {
 
-//! The width of the jets of the flights' variational pass (sim/tangent.h).
+//! The widths of TITAN_FOR_EACH_TANGENT_WIDTH: the narrow and the wide pass (sim/tangent.h).
 inline constexpr int kTangentWidth = 8;
+inline constexpr int kWideTangentWidth = 16;
 
 template <int N>
 struct Jet {
@@ -329,6 +334,7 @@ namespace Eigen {
 
 template <int N>
 struct NumTraits<titan::math::Jet<N>> {
+  static constexpr int kCostWidth = N < titan::math::kTangentWidth ? N : titan::math::kTangentWidth;
   using Real = titan::math::Jet<N>;
   using NonInteger = titan::math::Jet<N>;
   using Nested = titan::math::Jet<N>;
@@ -338,9 +344,13 @@ struct NumTraits<titan::math::Jet<N>> {
     IsInteger = 0,
     IsSigned = 1,
     RequireInitialization = 1,
-    ReadCost = 1 + N,
-    AddCost = 1 + N,
-    MulCost = 1 + 2 * N,
+    // Above the narrow width of the pass, the costs of the narrow width: Eigen's choices of
+    // evaluation (how far it unrolls a product or a sum, and so the order in which it adds)
+    // depend on them, so with the same costs the pass's widths add in the same order and give
+    // the same derivatives, bit for bit, direction by direction.
+    ReadCost = 1 + kCostWidth,
+    AddCost = 1 + kCostWidth,
+    MulCost = 1 + 2 * kCostWidth,
   };
   static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
   static inline Real dummy_precision() { return Real(1e-12); }

@@ -141,24 +141,31 @@ class AscentModes {
   //! Starts the jets; the stage I aim's radius and radius rate and the stage II cutoff's true
   //! anomaly (through the stage II aim's radius, radius rate and speed) take the seed
   //! directions given (-1: none).
+  template <int W>
   void EnableTangent(int stage1_aim_radius_direction, int stage1_aim_radius_rate_direction,
                      int stage2_cutoff_true_anomaly_direction);
   //! After OnEvent(name, t, x): the jets of its effects (t, x the jets there).
-  void TangentOnEvent(std::string_view name, const TangentScalar& t, const TangentVector& x);
+  template <int W>
+  void TangentOnEvent(std::string_view name, const TangentScalar<W>& t, const TangentVector<W>& x);
   //! After OnBreakTime(t, x): a guidance cycle's new parameters, in jets.
-  void TangentOnBreakTime(const TangentScalar& t, const TangentVector& x);
+  template <int W>
+  void TangentOnBreakTime(const TangentScalar<W>& t, const TangentVector<W>& x);
   //! CommandAttitude in jets.
-  TangentMatrix3 TangentCommandAttitude(const TangentScalar& t, const TangentVector& x) const;
+  template <int W>
+  TangentMatrix3<W> TangentCommandAttitude(const TangentScalar<W>& t,
+                                           const TangentVector<W>& x) const;
   //! CommandRate in jets, off open-loop steering (the open-loop rate is the flight's, with its
   //! seeds); R_cmd is TangentCommandAttitude(t, x).
-  TangentVector3 TangentGuidedCommandRate(const TangentScalar& t,
-                                          const TangentMatrix3& R_cmd) const;
+  template <int W>
+  TangentVector3<W> TangentGuidedCommandRate(const TangentScalar<W>& t,
+                                             const TangentMatrix3<W>& R_cmd) const;
   //! The event a break time b moves with: the guidance start for a guidance cycle (they are
   //! counted from it), else empty (fixed).
   std::string_view BreakTimeOrigin(double b) const;
   //! StateCondition in jets.
-  TangentScalar TangentStateCondition(std::string_view name, const TangentScalar& t,
-                                      const TangentVector& x) const;
+  template <int W>
+  TangentScalar<W> TangentStateCondition(std::string_view name, const TangentScalar<W>& t,
+                                         const TangentVector<W>& x) const;
   const mission::Mission& mission() const { return mission_; }
   const vehicle::Vehicle& vehicle() const { return vehicle_; }
 
@@ -198,15 +205,18 @@ class AscentModes {
   };
   Failure failure_;
 
-  void TangentRunGuidance(const TangentScalar& t, const TangentVector& x);
-  struct Tangent {
-    gnc::TangentSteeringParameters held;
-    TangentVector3 hold_direction;
-    TangentScalar stage1_ignition;
-    gnc::TangentStageAim stage1_aim;
-    gnc::TangentStageAim stage2_aim;
+  template <int W>
+  void TangentRunGuidance(const TangentScalar<W>& t, const TangentVector<W>& x);
+  template <int W>
+  struct TangentState {
+    gnc::TangentSteeringParameters<W> held;
+    TangentVector3<W> hold_direction;
+    TangentScalar<W> stage1_ignition;
+    gnc::TangentStageAim<W> stage1_aim;
+    gnc::TangentStageAim<W> stage2_aim;
   };
-  std::optional<Tangent> tangent_;
+  TangentPerWidth<TangentState> tangent_;  // the pass's, in its width
+  bool tangent_enabled_ = false;
   // With the variational pass: the last guidance cycle's double solve, which the pass's solve
   // of the same cycle takes instead of solving again.
   gnc::SteeringSolveRecord last_solve_;

@@ -40,8 +40,21 @@ struct Evaluation {
   double weight = 0.0;        // [N] local gravity times mass
 };
 
-class Flight3Dof final : public HybridSystem, public TangentSystem {
+template <int W>
+class Flight3Dof final : public HybridSystem, public TangentSystem<W> {
  public:
+  // The jets of the pass's width W.
+  using TangentScalar = sim::TangentScalar<W>;
+  using TangentVector = sim::TangentVector<W>;
+  using TangentVector3 = sim::TangentVector3<W>;
+  using TangentVector4 = sim::TangentVector4<W>;
+  using TangentMatrix3 = sim::TangentMatrix3<W>;
+  using TangentAirData = sim::TangentAirData<W>;
+  using TangentEvaluation = sim::TangentEvaluation<W>;
+  using TangentSample = sim::TangentSample<W>;
+  using TangentForceCoefficients = sim::TangentForceCoefficients<W>;
+  using TangentThrust = sim::TangentThrust<W>;
+
   Flight3Dof(const mission::Mission& mission, const env::WindProfile* wind,
              const FlightOptions& options)
       : modes_(
@@ -149,8 +162,8 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   void SetTangentSeeds(const TangentSeeds& seeds) {
     seed_activity_ = SeedActivity::Of(seeds, modes_.schedule());
     rate_jets_.emplace(modes_.schedule(), seeds.open_loop);
-    modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate,
-                         seeds.stage2_cutoff_true_anomaly);
+    modes_.template EnableTangent<W>(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate,
+                                     seeds.stage2_cutoff_true_anomaly);
   }
 
   void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
@@ -161,8 +174,8 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
                                  const TangentVector& x) const override {
     if (modes_.IsStateCondition(name)) return modes_.TangentStateCondition(name, t, x);
-    return TangentFlightCondition(name, x, TangentEvaluate(t, x), staging_threshold_,
-                                  heating_threshold_);
+    return TangentFlightCondition<W>(name, x, TangentEvaluate(t, x), staging_threshold_,
+                                     heating_threshold_);
   }
 
   void TangentJump(std::string_view name, const TangentScalar& t, TangentVector& x) override {
@@ -291,7 +304,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     const TangentVector3 p(x[0], x[1], x[2]);
     const TangentVector3 v(x[3], x[4], x[5]);
     const TangentScalar theta = mission_epoch_angle_ + environment::wgs84::kRotationRate * t;
-    return ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+    return ComputeTangentAirData<W>(p, v, R_IB, theta, atmosphere_, wind_);
   }
 
   TangentEvaluation TangentEvaluate(const TangentScalar& t, const TangentVector& x) const {
@@ -313,7 +326,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     if (modes_.srm_burning()) {
       const TangentScalar since = t - modes_.srm_ignition();
       for (int k = 0; k < vehicle_.srm().count(); ++k) {
-        const auto f = LiftThrust(vehicle_.srm().MotorThrust(k, since.a, p_amb.a), since, p_amb);
+        const auto f = LiftThrust<W>(vehicle_.srm().MotorThrust(k, since.a, p_amb.a), since, p_amb);
         e.thrust += f.thrust;
         flow += f.flow;
       }
@@ -321,7 +334,7 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     for (int s = 0; s < 2; ++s) {
       if (!modes_.stage_burning(s)) continue;
       for (const auto& engine : vehicle_.stage(s).engines) {
-        const auto f = LiftThrust(engine.Thrust(p_amb.a), TangentScalar(0.0), p_amb);
+        const auto f = LiftThrust<W>(engine.Thrust(p_amb.a), TangentScalar(0.0), p_amb);
         e.thrust += f.thrust;
         flow += f.flow;
       }
@@ -330,24 +343,24 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
     // Above the atmosphere's top q is 0 with all its derivatives: no table is read.
     const auto c = e.air.above_top
                        ? TangentForceCoefficients{}
-                       : TangentForceCoefficientsAt(aero, e.air.mach, e.air.alpha, e.air.beta);
+                       : TangentForceCoefficientsAt<W>(aero, e.air.mach, e.air.alpha, e.air.beta);
     const TangentScalar qS = e.air.dynamic_pressure * aero.reference().area;
     const TangentVector3 force_B(e.thrust - qS * c.axial, qS * c.side, -qS * c.normal);
     e.sensed_axial = force_B.x() / m;
-    const TangentVector3 g = TangentGravity(p);
+    const TangentVector3 g = TangentGravity<W>(p);
     e.weight = m * sqrt(g.squaredNorm());
     const Eigen::Vector3d w_E = env::EarthAngularVelocity();
-    const TangentVector3 w_E_jet = TangentConstant(w_E);
+    const TangentVector3 w_E_jet = TangentConstant<W>(w_E);
     e.xdot[kMassIndex] = -flow;
     TangentVector3 v_dot;
     TangentVector4 q_dot;
     if (modes_.on_pad()) {
       v_dot = w_E_jet.cross(v);
-      q_dot = TangentQuaternionRate(q_cmd, R_IB.transpose() * w_E_jet, quaternion_gain_);
+      q_dot = TangentQuaternionRate<W>(q_cmd, R_IB.transpose() * w_E_jet, quaternion_gain_);
     } else {
       v_dot = R_IB * force_B / m + g;
       q_dot = modes_.steering() == Steering::kOpenLoop
-                  ? TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_)
+                  ? TangentQuaternionRate<W>(q_cmd, OpenLoopRate(t), quaternion_gain_)
                   : TangentVector4::Constant(TangentScalar(0.0));
     }
     for (int i = 0; i < 3; ++i) {
@@ -370,10 +383,10 @@ class Flight3Dof final : public HybridSystem, public TangentSystem {
   double quaternion_gain_;
   bool ideal_load_relief_;
   double mission_epoch_angle_;
-  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
-  SeedActivity seed_activity_;                 // when the pass's seeds can enter the derivatives
-  double load_relief_start_;                   // [s]
-  double load_relief_end_;                     // [s]
+  std::optional<OpenLoopRateJets<W>> rate_jets_;  // the tangent pass's rate schedule
+  SeedActivity seed_activity_;                    // when the pass's seeds can enter the derivatives
+  double load_relief_start_;                      // [s]
+  double load_relief_end_;                        // [s]
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
   double staging_threshold_ = 0.0;
   double heating_threshold_ = 0.0;
@@ -406,21 +419,23 @@ double EffectiveQuaternionGain(const FlightOptions& options) {
 
 namespace {
 
-// Fly3Dof, and with seeds (not null) its variational pass (see Fly6Dof's twin).
+// Fly3Dof, and with seeds (not null) its variational pass in jets of width W (see Fly6Dof's
+// twin).
+template <int W>
 FlightResult Fly(const mission::Mission& mission, const environment::WindProfile* wind,
                  const FlightOptions& options, bool keep_history, const TangentSeeds* seeds,
-                 TangentFlightResult* tangent) {
+                 TangentFlightResult<W>* tangent) {
   std::string why;
   if (!options.integrator.Validate(&why)) throw std::invalid_argument(why);
   if (options.use_cvodes && !options.cvodes.Validate(&why)) throw std::invalid_argument(why);
-  Flight3Dof flight(mission, wind, options);
+  Flight3Dof<W> flight(mission, wind, options);
   double staging = 0.0;
   double heating = 0.0;
   const auto specs = MissionEventSpecs(mission, &staging, &heating);
   flight.set_thresholds(staging, heating);
   const double load_relief_start = mission.event(EventId::kLoadReliefStart).time;
   const double load_relief_end = mission.event(EventId::kLoadReliefEnd).time;
-  std::optional<TangentTracker> tracker;
+  std::optional<TangentTracker<W>> tracker;
   if (seeds != nullptr) {
     if (options.use_cvodes) {
       throw std::invalid_argument(
@@ -431,11 +446,11 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
       throw std::invalid_argument(
           "FlightOptions.ideal_load_relief: the variational pass does not cover it yet");
     }
-    seeds->Validate(flight.modes().schedule().segments().size(), kStateSize);
+    seeds->Validate(flight.modes().schedule().segments().size(), kStateSize, W);
     flight.SetTangentSeeds(*seeds);
     const double t0 = mission.event(EventId::kGoInertial).time;
-    tracker.emplace(options.integrator.tableau, flight, TangentScalar(t0),
-                    InitialJets(flight.InitialState(t0), seeds->initial_state));
+    tracker.emplace(options.integrator.tableau, flight, TangentScalar<W>(t0),
+                    InitialJets<W>(flight.InitialState(t0), seeds->initial_state));
     tracker->StopAfter(seeds->stop_after);
   }
 
@@ -464,7 +479,7 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
     tangent->t_end = tracker->t();
     tangent->x_end = tracker->x();
     for (const auto& e : result.events) {
-      if (const TangentScalar* jet = tracker->EventTime(e.name)) {
+      if (const TangentScalar<W>* jet = tracker->EventTime(e.name)) {
         tangent->event_times.emplace_back(e.name, *jet);
       }
     }
@@ -476,19 +491,28 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
 
 FlightResult Fly3Dof(const mission::Mission& mission, const environment::WindProfile* wind,
                      const FlightOptions& options, bool keep_history) {
-  return Fly(mission, wind, options, keep_history, nullptr, nullptr);
+  return Fly<kTangentWidth>(mission, wind, options, keep_history, nullptr, nullptr);
 }
 
 }  // namespace titan::sim
 
 namespace titan::sim {
 
-TangentFlightResult Fly3DofTangent(const mission::Mission& mission,
-                                   const environment::WindProfile* wind,
-                                   const FlightOptions& options, const TangentSeeds& seeds) {
-  TangentFlightResult out;
-  out.flight = Fly(mission, wind, options, true, &seeds, &out);
+template <int W>
+TangentFlightResult<W> Fly3DofTangent(const mission::Mission& mission,
+                                      const environment::WindProfile* wind,
+                                      const FlightOptions& options, const TangentSeeds& seeds) {
+  TangentFlightResult<W> out;
+  out.flight = Fly<W>(mission, wind, options, true, &seeds, &out);
   return out;
 }
+
+// The code above for each width the pass is built for (sim/tangent.h).
+#define TITAN_INSTANTIATE_FLY3DOF_TANGENT(W)                                         \
+  template TangentFlightResult<W> Fly3DofTangent<W>(const mission::Mission&,         \
+                                                    const environment::WindProfile*, \
+                                                    const FlightOptions&, const TangentSeeds&);
+TITAN_FOR_EACH_TANGENT_WIDTH(TITAN_INSTANTIATE_FLY3DOF_TANGENT)
+#undef TITAN_INSTANTIATE_FLY3DOF_TANGENT
 
 }  // namespace titan::sim

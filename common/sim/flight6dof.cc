@@ -69,8 +69,23 @@ struct Evaluation {
   bool limited = false;
 };
 
-class Flight6Dof final : public HybridSystem, public TangentSystem {
+template <int W>
+class Flight6Dof final : public HybridSystem, public TangentSystem<W> {
  public:
+  // The jets of the pass's width W.
+  using TangentScalar = sim::TangentScalar<W>;
+  using TangentVector = sim::TangentVector<W>;
+  using TangentVector3 = sim::TangentVector3<W>;
+  using TangentVector4 = sim::TangentVector4<W>;
+  using TangentMatrix3 = sim::TangentMatrix3<W>;
+  using TangentAirData = sim::TangentAirData<W>;
+  using TangentEvaluation = sim::TangentEvaluation<W>;
+  using TangentSample = sim::TangentSample<W>;
+  using TangentEngineSet = sim::TangentEngineSet<W>;
+  using TangentMassProperties = sim::TangentMassProperties<W>;
+  using TangentAeroLoads = sim::TangentAeroLoads<W>;
+  using TangentThrustLoads = sim::TangentThrustLoads<W>;
+
   Flight6Dof(const mission::Mission& mission, const env::WindProfile* wind,
              const FlightOptions& options, const gnc::AutopilotSchedule& autopilot)
       : modes_(
@@ -194,8 +209,8 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   void SetTangentSeeds(const TangentSeeds& seeds) {
     seed_activity_ = SeedActivity::Of(seeds, modes_.schedule());
     rate_jets_.emplace(modes_.schedule(), seeds.open_loop);
-    modes_.EnableTangent(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate,
-                         seeds.stage2_cutoff_true_anomaly);
+    modes_.template EnableTangent<W>(seeds.stage1_aim_radius, seeds.stage1_aim_radius_rate,
+                                     seeds.stage2_cutoff_true_anomaly);
   }
 
   void TangentDerivatives(const TangentScalar& t, const TangentVector& x,
@@ -206,8 +221,8 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   TangentScalar TangentCondition(std::string_view name, const TangentScalar& t,
                                  const TangentVector& x) const override {
     if (modes_.IsStateCondition(name)) return modes_.TangentStateCondition(name, t, x);
-    return TangentFlightCondition(name, x, TangentEvaluate(t, x), staging_threshold_,
-                                  heating_threshold_);
+    return TangentFlightCondition<W>(name, x, TangentEvaluate(t, x), staging_threshold_,
+                                     heating_threshold_);
   }
 
   void TangentBreakTime(const TangentScalar& t, const TangentVector& x) override {
@@ -449,7 +464,7 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
   TangentVector3 OpenLoopRate(const TangentScalar& t) const {
     if (!rate_jets_) throw std::logic_error("Flight6Dof: the tangent seeds were not set");
-    if (modes_.on_pad()) return TangentConstant(Eigen::Vector3d::Zero());
+    if (modes_.on_pad()) return TangentConstant<W>(Eigen::Vector3d::Zero());
     return rate_jets_->Rate(t, modes_.phase_time());
   }
 
@@ -458,9 +473,9 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     const TangentVector3 v(x[3], x[4], x[5]);
     const TangentVector4 q(x[kAttitudeIndex], x[kAttitudeIndex + 1], x[kAttitudeIndex + 2],
                            x[kAttitudeIndex + 3]);
-    const TangentMatrix3 R_IB = TangentRotationMatrix(q / sqrt(q.squaredNorm()));
+    const TangentMatrix3 R_IB = TangentRotationMatrix<W>(q / sqrt(q.squaredNorm()));
     const TangentScalar theta = epoch_angle_ + env::wgs84::kRotationRate * t;
-    return ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+    return ComputeTangentAirData<W>(p, v, R_IB, theta, atmosphere_, wind_);
   }
 
   // Evaluate in jets. The autopilot's algebraic loop is differentiated through the converged
@@ -481,15 +496,15 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     const TangentScalar xi0 = x[kIntegralIndex], xi1 = x[kIntegralIndex + 1];
     const TangentVector3 attitude_integral(x[kAttitudeIntegralIndex], x[kAttitudeIntegralIndex + 1],
                                            x[kAttitudeIntegralIndex + 2]);
-    const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
-    const TangentMatrix3 R_IB = TangentRotationMatrix(q / sqrt(q.squaredNorm()));
+    const TangentVector3 w_E = TangentConstant<W>(env::EarthAngularVelocity());
+    const TangentMatrix3 R_IB = TangentRotationMatrix<W>(q / sqrt(q.squaredNorm()));
     const TangentScalar theta = epoch_angle_ + env::wgs84::kRotationRate * t;
-    e.air = ComputeTangentAirData(p, v, R_IB, theta, atmosphere_, wind_);
+    e.air = ComputeTangentAirData<W>(p, v, R_IB, theta, atmosphere_, wind_);
     const TangentEngineSet engines =
-        TangentActiveEngines(vehicle_, modes_.srm_burning(), t - modes_.srm_ignition(),
-                             modes_.stage_burning(0), modes_.stage_burning(1), e.air.pressure);
+        TangentActiveEngines<W>(vehicle_, modes_.srm_burning(), t - modes_.srm_ignition(),
+                                modes_.stage_burning(0), modes_.stage_burning(1), e.air.pressure);
     e.thrust = engines.total_thrust;
-    const TangentVector3 g = TangentGravity(p);
+    const TangentVector3 g = TangentGravity<W>(p);
     e.weight = m * sqrt(g.squaredNorm());
     e.xdot[kMassIndex] = -engines.flow;
     const auto set3 = [&](int index, const TangentVector3& value) {
@@ -503,15 +518,15 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
       e.sensed_axial = engines.total_thrust / m;
       set3(3, w_E.cross(v));
       const TangentVector3 w_E_B = R_IB.transpose() * w_E;
-      set4(kAttitudeIndex, TangentQuaternionRate(q, w_E_B, quaternion_gain_));
-      set4(kCommandQuaternionIndex, TangentQuaternionRate(q_cmd, w_E_B, quaternion_gain_));
+      set4(kAttitudeIndex, TangentQuaternionRate<W>(q, w_E_B, quaternion_gain_));
+      set4(kCommandQuaternionIndex, TangentQuaternionRate<W>(q_cmd, w_E_B, quaternion_gain_));
       return e;
     }
 
     const auto& model = vehicle_.model(modes_.configuration());
-    const TangentMassProperties mp = TangentMassPropertiesAt(model.mass_properties, m);
+    const TangentMassProperties mp = TangentMassPropertiesAt<W>(model.mass_properties, m);
     const TangentMatrix3 inertia_rate = mp.d_inertia_d_mass * (-engines.flow);
-    const TangentAeroLoads aero = TangentAeroLoadsAt(model.aerodynamics, e.air, mp.cg_B);
+    const TangentAeroLoads aero = TangentAeroLoadsAt<W>(model.aerodynamics, e.air, mp.cg_B);
 
     // Autopilot inputs.
     const TangentMatrix3 R_cmd = modes_.TangentCommandAttitude(t, x);
@@ -520,10 +535,11 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
                                   0.5 * (Re(1, 0) - Re(0, 1)));
     if (modes_.steering() != Steering::kOpenLoop && engines.total_thrust.a > 0.0) {
       // The trim line (Evaluate): from the thrust-weighted mean thrust point to the cg.
-      TangentVector3 mean_point = TangentConstant(Eigen::Vector3d::Zero());
+      TangentVector3 mean_point = TangentConstant<W>(Eigen::Vector3d::Zero());
       for (int k = 0; k < engines.values.count; ++k) {
-        mean_point += engines.thrust[static_cast<std::size_t>(k)] *
-                      TangentConstant(engines.values.engine[static_cast<std::size_t>(k)].point_B);
+        mean_point +=
+            engines.thrust[static_cast<std::size_t>(k)] *
+            TangentConstant<W>(engines.values.engine[static_cast<std::size_t>(k)].point_B);
       }
       mean_point /= engines.total_thrust;
       TangentVector3 trim_line = mp.cg_B - mean_point;
@@ -576,9 +592,9 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     Eigen::VectorXd x0(kStateSize);
     for (int i = 0; i < kStateSize; ++i) x0[i] = x[i].a;
     const Eigen::Vector3d control = ConvergedControl(t.a, x0);
-    const TangentVector3 c0 = TangentConstant(control);
-    const TangentThrustLoads th0 = TangentThrustAt(engines, mp.cg_B, c0, false);
-    const TangentVector3 wdot0 = TangentSolveSpd(mp.inertia_B, base_moment + th0.moment_B);
+    const TangentVector3 c0 = TangentConstant<W>(control);
+    const TangentThrustLoads th0 = TangentThrustAt<W>(engines, mp.cg_B, c0, false);
+    const TangentVector3 wdot0 = TangentSolveSpd<W>(mp.inertia_B, base_moment + th0.moment_B);
     const TangentVector3 n0 = lateral(aero.force_B + th0.force_B);
     const TangentVector3 law = Ka.cwiseProduct(error) + Ke.cwiseProduct(attitude_integral) -
                                Kr.cwiseProduct(rate_error) - Kw.cwiseProduct(wdot0) -
@@ -600,22 +616,21 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
     const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() +
                               Kw0.asDiagonal() * math::LltSolve3(I0.llt(), thd.d_moment_dc) +
                               Kn0.asDiagonal() * lateral_of * thd.d_force_dc;
-    Eigen::Matrix<double, 3, kTangentWidth> dr;
+    Eigen::Matrix<double, 3, W> dr;
     for (int i = 0; i < 3; ++i) dr.row(i) = residual[i].v.transpose();
-    const Eigen::Matrix<double, 3, kTangentWidth> dc =
-        -math::PartialPivLuSolveFixed<3, kTangentWidth>(J, dr);
+    const Eigen::Matrix<double, 3, W> dc = -math::PartialPivLuSolveFixed<3, W>(J, dr);
     TangentVector3 c;
     for (int i = 0; i < 3; ++i) c[i] = TangentScalar(control[i], dc.row(i).transpose());
 
-    const TangentThrustLoads th = TangentThrustAt(engines, mp.cg_B, c, true);
+    const TangentThrustLoads th = TangentThrustAt<W>(engines, mp.cg_B, c, true);
     const TangentVector3 force_B = aero.force_B + th.force_B;
     e.sensed_axial = force_B.x() / m;
     set3(3, R_IB * force_B / m + g);
-    set4(kAttitudeIndex, TangentQuaternionRate(q, w, quaternion_gain_));
-    set3(kRateIndex, TangentSolveSpd(mp.inertia_B, base_moment + th.moment_B));
+    set4(kAttitudeIndex, TangentQuaternionRate<W>(q, w, quaternion_gain_));
+    set3(kRateIndex, TangentSolveSpd<W>(mp.inertia_B, base_moment + th.moment_B));
     if (modes_.steering() == Steering::kOpenLoop) {
       set4(kCommandQuaternionIndex,
-           TangentQuaternionRate(q_cmd, OpenLoopRate(t), quaternion_gain_));
+           TangentQuaternionRate<W>(q_cmd, OpenLoopRate(t), quaternion_gain_));
     }
     const TangentVector3 n = lateral(force_B);
     e.xdot[kIntegralIndex] = relief * n[gnc::kPitch] - gnc::kPseudoIntegralLeak * xi0;
@@ -631,9 +646,9 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
   const env::WindProfile* wind_;
   double quaternion_gain_;
   double epoch_angle_;
-  std::optional<OpenLoopRateJets> rate_jets_;  // the tangent pass's rate schedule
-  SeedActivity seed_activity_;                 // when the pass's seeds can enter the derivatives
-  bool integral_reset_ = false;                // the last OnEvent zeroed the attitude integral
+  std::optional<OpenLoopRateJets<W>> rate_jets_;  // the tangent pass's rate schedule
+  SeedActivity seed_activity_;                    // when the pass's seeds can enter the derivatives
+  bool integral_reset_ = false;                   // the last OnEvent zeroed the attitude integral
   const gnc::AutopilotSchedule& autopilot_;
   std::vector<double> autopilot_breaks_;
   const env::AtmosphereFit& atmosphere_ = SharedAtmosphere();
@@ -655,12 +670,13 @@ class Flight6Dof final : public HybridSystem, public TangentSystem {
 
 namespace {
 
-// Fly6Dof, and with seeds (not null) its variational pass: samples gets one jet sample per
-// history sample while the pass follows the flight.
+// Fly6Dof, and with seeds (not null) its variational pass in jets of width W: samples gets one
+// jet sample per history sample while the pass follows the flight.
+template <int W>
 FlightResult Fly(const mission::Mission& mission, const environment::WindProfile* wind,
                  const FlightOptions& options, bool keep_history,
                  const gnc::AutopilotSchedule* autopilot, const TangentSeeds* seeds,
-                 TangentFlightResult* tangent) {
+                 TangentFlightResult<W>* tangent) {
   std::string why;
   if (!options.integrator.Validate(&why)) throw std::invalid_argument(why);
   if (options.use_cvodes && !options.cvodes.Validate(&why)) throw std::invalid_argument(why);
@@ -675,23 +691,23 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
     autopilot = &designed;
   }
   if (autopilot->empty()) throw std::invalid_argument("Fly6Dof: the autopilot schedule is empty");
-  Flight6Dof flight(mission, wind, options, *autopilot);
+  Flight6Dof<W> flight(mission, wind, options, *autopilot);
   double staging = 0.0;
   double heating = 0.0;
   const auto specs = MissionEventSpecs(mission, &staging, &heating);
   flight.set_thresholds(staging, heating);
-  std::optional<TangentTracker> tracker;
+  std::optional<TangentTracker<W>> tracker;
   if (seeds != nullptr) {
     if (options.use_cvodes) {
       throw std::invalid_argument(
           "FlightOptions.use_cvodes: the variational pass follows the fixed-step integrators "
           "only");
     }
-    seeds->Validate(flight.modes().schedule().segments().size(), kStateSize);
+    seeds->Validate(flight.modes().schedule().segments().size(), kStateSize, W);
     flight.SetTangentSeeds(*seeds);
     const double t0 = mission.event(EventId::kGoInertial).time;
-    tracker.emplace(options.integrator.tableau, flight, TangentScalar(t0),
-                    InitialJets(flight.InitialState(t0), seeds->initial_state));
+    tracker.emplace(options.integrator.tableau, flight, TangentScalar<W>(t0),
+                    InitialJets<W>(flight.InitialState(t0), seeds->initial_state));
     tracker->StopAfter(seeds->stop_after);
   }
 
@@ -723,7 +739,7 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
     tangent->t_end = tracker->t();
     tangent->x_end = tracker->x();
     for (const auto& e : result.events) {
-      if (const TangentScalar* jet = tracker->EventTime(e.name)) {
+      if (const TangentScalar<W>* jet = tracker->EventTime(e.name)) {
         tangent->event_times.emplace_back(e.name, *jet);
       }
     }
@@ -736,16 +752,25 @@ FlightResult Fly(const mission::Mission& mission, const environment::WindProfile
 FlightResult Fly6Dof(const mission::Mission& mission, const environment::WindProfile* wind,
                      const FlightOptions& options, bool keep_history,
                      const gnc::AutopilotSchedule* autopilot) {
-  return Fly(mission, wind, options, keep_history, autopilot, nullptr, nullptr);
+  return Fly<kTangentWidth>(mission, wind, options, keep_history, autopilot, nullptr, nullptr);
 }
 
-TangentFlightResult Fly6DofTangent(const mission::Mission& mission,
-                                   const environment::WindProfile* wind,
-                                   const FlightOptions& options, const TangentSeeds& seeds,
-                                   const gnc::AutopilotSchedule* autopilot) {
-  TangentFlightResult out;
-  out.flight = Fly(mission, wind, options, true, autopilot, &seeds, &out);
+template <int W>
+TangentFlightResult<W> Fly6DofTangent(const mission::Mission& mission,
+                                      const environment::WindProfile* wind,
+                                      const FlightOptions& options, const TangentSeeds& seeds,
+                                      const gnc::AutopilotSchedule* autopilot) {
+  TangentFlightResult<W> out;
+  out.flight = Fly<W>(mission, wind, options, true, autopilot, &seeds, &out);
   return out;
 }
+
+// The code above for each width the pass is built for (sim/tangent.h).
+#define TITAN_INSTANTIATE_FLY6DOF_TANGENT(W)                                          \
+  template TangentFlightResult<W> Fly6DofTangent<W>(                                  \
+      const mission::Mission&, const environment::WindProfile*, const FlightOptions&, \
+      const TangentSeeds&, const gnc::AutopilotSchedule*);
+TITAN_FOR_EACH_TANGENT_WIDTH(TITAN_INSTANTIATE_FLY6DOF_TANGENT)
+#undef TITAN_INSTANTIATE_FLY6DOF_TANGENT
 
 }  // namespace titan::sim

@@ -3,38 +3,76 @@
 // variational pass and the interface a hybrid system implements to take part in it.
 //
 // A tangent run flies the trajectory in double as usual and, step by step, carries jets
-// (math/jet.h) beside it: each state entry and the time hold their derivatives along
-// kTangentWidth seed directions (controls, or the entries of an initial state). The jets are
-// advanced with the same Runge-Kutta stages as the values, so they are the exact derivative of
-// the discrete map; with seeds on the initial state they are the columns of the state
-// transition matrix Phi, with seeds on controls the control transition vectors theta chained
-// through Phi (the paper's eqs. 7-10). See sim/tangent_tracker.h for the chain across steps and
-// events.
+// (math/jet.h) beside it: each state entry and the time hold their derivatives along W seed
+// directions (controls, or the entries of an initial state; W is kTangentWidth or
+// kWideTangentWidth). The jets are advanced with the same Runge-Kutta stages as the values, so they
+// are the exact derivative of the discrete map; with seeds on the initial state they are the
+// columns of the state transition matrix Phi, with seeds on controls the control transition vectors
+// theta chained through Phi (the paper's eqs. 7-10). See sim/tangent_tracker.h for the chain across
+// steps and events.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 
 #include "common/math/jet.h"
 
 namespace titan::sim {
 
-//! Seed directions one tangent pass carries (several passes cover more).
+//! The jet widths the variational pass is built for: the seed directions one pass carries
+//! (several passes cover more). A pass costs about as much as 8.7 directions more than its
+//! directions alone (docs/benchmarks.md, "The jets' width"), so the narrow passes split a
+//! problem's directions over threads and the wide one carries them in one pass.
 inline constexpr int kTangentWidth = math::kTangentWidth;
-using TangentScalar = math::Jet<kTangentWidth>;
-using TangentVector = Eigen::Matrix<TangentScalar, Eigen::Dynamic, 1>;
-using TangentVector3 = Eigen::Matrix<TangentScalar, 3, 1>;
-using TangentVector4 = Eigen::Matrix<TangentScalar, 4, 1>;
-using TangentMatrix3 = Eigen::Matrix<TangentScalar, 3, 3>;
+inline constexpr int kWideTangentWidth = math::kWideTangentWidth;
+
+template <int W>
+using TangentScalar = math::Jet<W>;
+template <int W>
+using TangentVector = Eigen::Matrix<TangentScalar<W>, Eigen::Dynamic, 1>;
+template <int W>
+using TangentVector3 = Eigen::Matrix<TangentScalar<W>, 3, 1>;
+template <int W>
+using TangentVector4 = Eigen::Matrix<TangentScalar<W>, 4, 1>;
+template <int W>
+using TangentMatrix3 = Eigen::Matrix<TangentScalar<W>, 3, 3>;
 
 //! A double vector as jets (constants: zero derivatives).
-inline TangentVector3 TangentConstant(const Eigen::Vector3d& v) {
-  return TangentVector3(TangentScalar(v.x()), TangentScalar(v.y()), TangentScalar(v.z()));
+template <int W>
+TangentVector3<W> TangentConstant(const Eigen::Vector3d& v) {
+  return TangentVector3<W>(TangentScalar<W>(v.x()), TangentScalar<W>(v.y()),
+                           TangentScalar<W>(v.z()));
 }
+
+//! One optional T<W> per built width (the tangent state of a system that can take part in a
+//! pass of either width).
+template <template <int> class T>
+struct TangentPerWidth {
+  std::optional<T<kTangentWidth>> narrow;
+  std::optional<T<kWideTangentWidth>> wide;
+  template <int W>
+  std::optional<T<W>>& get() {
+    static_assert(W == kTangentWidth || W == kWideTangentWidth, "a width not built");
+    if constexpr (W == kTangentWidth) {
+      return narrow;
+    } else {
+      return wide;
+    }
+  }
+  template <int W>
+  const std::optional<T<W>>& get() const {
+    return const_cast<TangentPerWidth*>(this)->template get<W>();
+  }
+};
 
 //! The jet form of a hybrid system's right-hand side, conditions and event jumps, in the mode
 //! the system is in (the double run changes the modes; the tangent pass reads them).
+template <int W>
 class TangentSystem {
  public:
+  using TangentScalar = sim::TangentScalar<W>;
+  using TangentVector = sim::TangentVector<W>;
+
   virtual ~TangentSystem() = default;
   //! f(t, x) in jets; xdot arrives sized. Throws std::logic_error in a mode it does not cover.
   virtual void TangentDerivatives(const TangentScalar& t, const TangentVector& x,

@@ -19,14 +19,19 @@ SeedActivity SeedActivity::Of(const TangentSeeds& seeds, const gnc::OpenLoopSche
   return out;
 }
 
-void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const {
-  std::vector<bool> used(kTangentWidth, false);
+void TangentSeeds::Validate(std::size_t schedule_segments, int state_size, int width) const {
+  if (width != kTangentWidth && width != kWideTangentWidth) {
+    throw std::invalid_argument("TangentSeeds: width " + std::to_string(width) + " is not " +
+                                std::to_string(kTangentWidth) + " or " +
+                                std::to_string(kWideTangentWidth));
+  }
+  std::vector<bool> used(static_cast<std::size_t>(width), false);
   for (std::size_t i = 0; i < open_loop.size(); ++i) {
     const OpenLoopSeed& s = open_loop[i];
     const std::string who = "TangentSeeds.open_loop[" + std::to_string(i) + "]: ";
-    if (s.direction < 0 || s.direction >= kTangentWidth) {
+    if (s.direction < 0 || s.direction >= width) {
       throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
-                                  " is outside [0, " + std::to_string(kTangentWidth) + ")");
+                                  " is outside [0, " + std::to_string(width) + ")");
     }
     if (used[static_cast<std::size_t>(s.direction)]) {
       throw std::invalid_argument(who + "direction " + std::to_string(s.direction) +
@@ -47,18 +52,18 @@ void TangentSeeds::Validate(std::size_t schedule_segments, int state_size) const
         std::pair{stage1_aim_radius_rate, "stage1_aim_radius_rate"},
         std::pair{stage2_cutoff_true_anomaly, "stage2_cutoff_true_anomaly"}}) {
     if (direction < 0) continue;
-    if (direction >= kTangentWidth || used[static_cast<std::size_t>(direction)]) {
+    if (direction >= width || used[static_cast<std::size_t>(direction)]) {
       throw std::invalid_argument(std::string("TangentSeeds.") + what + ": direction " +
                                   std::to_string(direction) + " is out of range or seeded twice");
     }
     used[static_cast<std::size_t>(direction)] = true;
   }
   if (initial_state.size() != 0 &&
-      (initial_state.rows() != state_size || initial_state.cols() != kTangentWidth)) {
+      (initial_state.rows() != state_size || initial_state.cols() != width)) {
     throw std::invalid_argument(
         "TangentSeeds.initial_state is " + std::to_string(initial_state.rows()) + " x " +
         std::to_string(initial_state.cols()) + "; it must be " + std::to_string(state_size) +
-        " x " + std::to_string(kTangentWidth) + " (or empty)");
+        " x " + std::to_string(width) + " (or empty)");
   }
 }
 

@@ -28,15 +28,16 @@ struct TangentSeeds {
   int stage1_aim_radius_rate = -1;  //!< direction of the stage I aim radius rate (-1: none)
   //! direction of the stage II cutoff's true anomaly on the park orbit (-1: none)
   int stage2_cutoff_true_anomaly = -1;
-  //! dx0/ds: the derivatives of the initial state along the directions (state size x
-  //! kTangentWidth), for the columns of the state transition matrix; empty: none.
+  //! dx0/ds: the derivatives of the initial state along the directions (state size x the
+  //! pass's width), for the columns of the state transition matrix; empty: none.
   Eigen::MatrixXd initial_state;
   //! The pass follows the flight until this event has fired.
   std::string stop_after = "srm_separation";
 
-  //! Throws std::invalid_argument naming the seed and the rule: directions in range and used
-  //! once, axes 0..2, segments within the schedule, initial_state sized (state size x width).
-  void Validate(std::size_t schedule_segments, int state_size) const;
+  //! Throws std::invalid_argument naming the seed and the rule: directions in [0, width) and
+  //! used once, axes 0..2, segments within the schedule, initial_state sized (state size x
+  //! width), width a built one (kTangentWidth or kWideTangentWidth).
+  void Validate(std::size_t schedule_segments, int state_size, int width) const;
 };
 
 //! When the seeds of a pass can first enter a flight's derivatives (TangentSystem::
@@ -56,36 +57,40 @@ struct SeedActivity {
 };
 
 //! The jets of one sample (a step end) of the flight.
+template <int W>
 struct TangentSample {
-  TangentScalar t;                 //!< [s]
-  TangentScalar dynamic_pressure;  //!< [Pa]
-  TangentScalar alpha;             //!< [rad]
-  TangentScalar beta;              //!< [rad]
+  TangentScalar<W> t;                 //!< [s]
+  TangentScalar<W> dynamic_pressure;  //!< [Pa]
+  TangentScalar<W> alpha;             //!< [rad]
+  TangentScalar<W> beta;              //!< [rad]
 };
 
+template <int W>
 struct TangentFlightResult {
   FlightResult flight;  //!< the double flight, as Fly3Dof gives it with its history
   //! One per history sample up to the end of the pass (samples[i] belongs to history[i]).
-  std::vector<TangentSample> samples;
-  TangentScalar t_end;  //!< time jet where the pass ended (just after stop_after)
-  TangentVector x_end;  //!< state jets there
+  std::vector<TangentSample<W>> samples;
+  TangentScalar<W> t_end;  //!< time jet where the pass ended (just after stop_after)
+  TangentVector<W> x_end;  //!< state jets there
   //! Time jets of the events the pass saw fire, in order.
-  std::vector<std::pair<std::string, TangentScalar>> event_times;
+  std::vector<std::pair<std::string, TangentScalar<W>>> event_times;
 };
 
 //! The 6-DOF flight with its variational pass (the autopilot's algebraic loop differentiated
 //! through its converged solution: dc = -J^-1 d(residual), J the loop's own Newton matrix).
 //! autopilot null: designed along the flight as Fly6Dof does. Throws as Fly3DofTangent.
-TangentFlightResult Fly6DofTangent(const mission::Mission& mission,
-                                   const environment::WindProfile* wind,
-                                   const FlightOptions& options, const TangentSeeds& seeds,
-                                   const gnc::AutopilotSchedule* autopilot = nullptr);
+template <int W>
+TangentFlightResult<W> Fly6DofTangent(const mission::Mission& mission,
+                                      const environment::WindProfile* wind,
+                                      const FlightOptions& options, const TangentSeeds& seeds,
+                                      const gnc::AutopilotSchedule* autopilot = nullptr);
 
 //! The 3-DOF flight with its variational pass. Throws std::invalid_argument for bad seeds or
 //! options (CVODES or ideal load relief are not differentiated) and std::logic_error if the
 //! pass reaches a mode it does not cover.
-TangentFlightResult Fly3DofTangent(const mission::Mission& mission,
-                                   const environment::WindProfile* wind,
-                                   const FlightOptions& options, const TangentSeeds& seeds);
+template <int W>
+TangentFlightResult<W> Fly3DofTangent(const mission::Mission& mission,
+                                      const environment::WindProfile* wind,
+                                      const FlightOptions& options, const TangentSeeds& seeds);
 
 }  // namespace titan::sim

@@ -13,23 +13,28 @@ namespace {
 namespace env = titan::environment;
 using math::Lift;
 
-Eigen::Vector3d ValueOf(const TangentVector3& v) { return {v.x().a, v.y().a, v.z().a}; }
+template <int W>
+Eigen::Vector3d ValueOf(const TangentVector3<W>& v) {
+  return {v.x().a, v.y().a, v.z().a};
+}
 
-TangentScalar Dot(const Eigen::Vector3d& a, const TangentVector3& b) {
+template <int W>
+TangentScalar<W> Dot(const Eigen::Vector3d& a, const TangentVector3<W>& b) {
   return a.x() * b.x() + a.y() * b.y() + a.z() * b.z();
 }
 
 }  // namespace
 
-OpenLoopRateJets::OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule,
-                                   const std::vector<OpenLoopSeed>& seeds)
+template <int W>
+OpenLoopRateJets<W>::OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule,
+                                      const std::vector<OpenLoopSeed>& seeds)
     : schedule_(schedule) {
   const auto& segments = schedule.segments();
   rate_.resize(segments.size());
   accel_.resize(segments.size());
   for (std::size_t k = 0; k < segments.size(); ++k) {
-    rate_[k] = TangentConstant(segments[k].rate_B);
-    accel_[k] = TangentConstant(segments[k].accel_B);
+    rate_[k] = TangentConstant<W>(segments[k].rate_B);
+    accel_[k] = TangentConstant<W>(segments[k].accel_B);
   }
   for (const auto& seed : seeds) {
     auto& jets = seed.acceleration ? accel_ : rate_;
@@ -37,31 +42,34 @@ OpenLoopRateJets::OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule,
   }
 }
 
-TangentVector3 OpenLoopRateJets::Rate(const TangentScalar& t, double phase_time) const {
-  TangentVector3 w = TangentConstant(Eigen::Vector3d::Zero());
+template <int W>
+TangentVector3<W> OpenLoopRateJets<W>::Rate(const TangentScalar<W>& t, double phase_time) const {
+  TangentVector3<W> w = TangentConstant<W>(Eigen::Vector3d::Zero());
   const auto& segments = schedule_.segments();
   for (std::size_t k = 0; k < segments.size(); ++k) {
     if (!(phase_time >= segments[k].t_start && phase_time < segments[k].t_end)) continue;
-    const TangentScalar since = t - segments[k].t_start;
+    const TangentScalar<W> since = t - segments[k].t_start;
     for (int a = 0; a < 3; ++a) w[a] += rate_[k][a] + accel_[k][a] * since;
   }
   return w;
 }
 
-TangentVector InitialJets(const Eigen::VectorXd& x0, const Eigen::MatrixXd& dx0_ds) {
-  TangentVector x(x0.size());
+template <int W>
+TangentVector<W> InitialJets(const Eigen::VectorXd& x0, const Eigen::MatrixXd& dx0_ds) {
+  TangentVector<W> x(x0.size());
   for (Eigen::Index i = 0; i < x0.size(); ++i) {
-    x[i] = TangentScalar(x0[i]);
+    x[i] = TangentScalar<W>(x0[i]);
     if (dx0_ds.size() != 0) x[i].v = dx0_ds.row(i).transpose();
   }
   return x;
 }
 
-TangentMatrix3 TangentRotationMatrix(const TangentVector4& q) {
-  const TangentScalar& e0 = q[0];
-  const TangentVector3 ev(q[1], q[2], q[3]);
-  const TangentScalar d = e0 * e0 - ev.squaredNorm();
-  TangentMatrix3 R;
+template <int W>
+TangentMatrix3<W> TangentRotationMatrix(const TangentVector4<W>& q) {
+  const TangentScalar<W>& e0 = q[0];
+  const TangentVector3<W> ev(q[1], q[2], q[3]);
+  const TangentScalar<W> d = e0 * e0 - ev.squaredNorm();
+  TangentMatrix3<W> R;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) R(i, j) = 2.0 * ev[i] * ev[j];
     R(i, i) += d;
@@ -76,60 +84,66 @@ TangentMatrix3 TangentRotationMatrix(const TangentVector4& q) {
   return R;
 }
 
-TangentVector4 TangentQuaternionRate(const TangentVector4& q, const TangentVector3& w,
-                                     double stabilisation_gain) {
-  const TangentScalar &e0 = q[0], &e1 = q[1], &e2 = q[2], &e3 = q[3];
-  TangentVector4 r;
+template <int W>
+TangentVector4<W> TangentQuaternionRate(const TangentVector4<W>& q, const TangentVector3<W>& w,
+                                        double stabilisation_gain) {
+  const TangentScalar<W>&e0 = q[0], &e1 = q[1], &e2 = q[2], &e3 = q[3];
+  TangentVector4<W> r;
   r[0] = 0.5 * (-e1 * w[0] - e2 * w[1] - e3 * w[2]);
   r[1] = 0.5 * (e0 * w[0] - e3 * w[1] + e2 * w[2]);
   r[2] = 0.5 * (e3 * w[0] + e0 * w[1] - e1 * w[2]);
   r[3] = 0.5 * (-e2 * w[0] + e1 * w[1] + e0 * w[2]);
-  const TangentScalar k = stabilisation_gain * (1.0 - q.squaredNorm());
+  const TangentScalar<W> k = stabilisation_gain * (1.0 - q.squaredNorm());
   for (int i = 0; i < 4; ++i) r[i] += k * q[i];
   return r;
 }
 
-TangentVector3 TangentGravity(const TangentVector3& r) {
+template <int W>
+TangentVector3<W> TangentGravity(const TangentVector3<W>& r) {
   const Eigen::Vector3d r0 = ValueOf(r);
   const Eigen::Vector3d g = env::GravityAcceleration(r0);
   const Eigen::Matrix3d J = env::GravityJacobian(r0);
-  TangentVector3 out;
+  TangentVector3<W> out;
   for (int i = 0; i < 3; ++i) {
-    out[i] = TangentScalar(g[i]);
+    out[i] = TangentScalar<W>(g[i]);
     for (int j = 0; j < 3; ++j) out[i].v += J(i, j) * r[j].v;
   }
   return out;
 }
 
-TangentMatrix3 TangentRotationInertialFromEarthFixed(const TangentScalar& theta) {
+template <int W>
+TangentMatrix3<W> TangentRotationInertialFromEarthFixed(const TangentScalar<W>& theta) {
   using std::cos;
   using std::sin;
-  const TangentScalar c = cos(theta);
-  const TangentScalar s = sin(theta);
-  TangentMatrix3 r;
-  r << c, -s, TangentScalar(0.0), s, c, TangentScalar(0.0), TangentScalar(0.0), TangentScalar(0.0),
-      TangentScalar(1.0);
+  const TangentScalar<W> c = cos(theta);
+  const TangentScalar<W> s = sin(theta);
+  TangentMatrix3<W> r;
+  r << c, -s, TangentScalar<W>(0.0), s, c, TangentScalar<W>(0.0), TangentScalar<W>(0.0),
+      TangentScalar<W>(0.0), TangentScalar<W>(1.0);
   return r;
 }
 
-TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVector3& v_I,
-                                     const TangentMatrix3& R_IB, const TangentScalar& earth_angle,
-                                     const env::AtmosphereFit& atmosphere,
-                                     const env::WindProfile* wind) {
-  TangentAirData out;
-  const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
+template <int W>
+TangentAirData<W> ComputeTangentAirData(const TangentVector3<W>& p_I, const TangentVector3<W>& v_I,
+                                        const TangentMatrix3<W>& R_IB,
+                                        const TangentScalar<W>& earth_angle,
+                                        const env::AtmosphereFit& atmosphere,
+                                        const env::WindProfile* wind) {
+  TangentAirData<W> out;
+  const TangentVector3<W> w_E = TangentConstant<W>(env::EarthAngularVelocity());
   if (ValueOf(p_I).norm() - env::wgs84::kSemiMajorAxis > atmosphere.top().top) {
     out.above_top = true;
     out.height = sqrt(p_I.squaredNorm()) - env::wgs84::kSemiMajorAxis;
-    for (int i = 0; i < 3; ++i) out.R_IL(i, i) = TangentScalar(1.0);  // (zero jets elsewhere)
-    out.dwind_dh_L = TangentVector3(TangentScalar(0.0), TangentScalar(0.0), TangentScalar(0.0));
+    for (int i = 0; i < 3; ++i) out.R_IL(i, i) = TangentScalar<W>(1.0);  // (zero jets elsewhere)
+    out.dwind_dh_L =
+        TangentVector3<W>(TangentScalar<W>(0.0), TangentScalar<W>(0.0), TangentScalar<W>(0.0));
     out.v_air_I = v_I - w_E.cross(p_I);
     out.v_air_B = R_IB.transpose() * out.v_air_I;
     out.airspeed = sqrt(out.v_air_B.squaredNorm());
     return out;
   }
-  const TangentMatrix3 R_IE = TangentRotationInertialFromEarthFixed(earth_angle);
-  const TangentVector3 p_E = R_IE.transpose() * p_I;
+  const TangentMatrix3<W> R_IE = TangentRotationInertialFromEarthFixed<W>(earth_angle);
+  const TangentVector3<W> p_E = R_IE.transpose() * p_I;
   const env::GeodeticFrame g = env::EarthFixedToGeodeticFrame(ValueOf(p_E), false);
   const double sl = g.sin_latitude, cl = g.cos_latitude;
   const double so = g.sin_longitude, co = g.cos_longitude;
@@ -141,14 +155,14 @@ TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVec
   const double w2 = 1.0 - env::wgs84::kEccentricitySquared * sl * sl;
   const double N = env::wgs84::kSemiMajorAxis / std::sqrt(w2);
   const double M = N * (1.0 - env::wgs84::kEccentricitySquared) / w2;
-  const TangentScalar dlat = Dot(north, p_E) * (1.0 / (M + h));
-  const TangentScalar dlon = Dot(east, p_E) * (1.0 / ((N + h) * cl));
+  const TangentScalar<W> dlat = Dot(north, p_E) * (1.0 / (M + h));
+  const TangentScalar<W> dlon = Dot(east, p_E) * (1.0 / ((N + h) * cl));
   // Only the derivative parts of dlat and dlon are used (their values are meaningless).
-  const TangentScalar sin_lat(sl, cl * dlat.v);
-  const TangentScalar cos_lat(cl, -sl * dlat.v);
-  const TangentScalar sin_lon(so, co * dlon.v);
-  const TangentScalar cos_lon(co, -so * dlon.v);
-  out.height = TangentScalar(h, Dot(normal, p_E).v);
+  const TangentScalar<W> sin_lat(sl, cl * dlat.v);
+  const TangentScalar<W> cos_lat(cl, -sl * dlat.v);
+  const TangentScalar<W> sin_lon(so, co * dlon.v);
+  const TangentScalar<W> cos_lon(co, -so * dlon.v);
+  out.height = TangentScalar<W>(h, Dot(normal, p_E).v);
 
   const env::AtmosphereState a = atmosphere.Evaluate(h);
   out.pressure = Lift(a.pressure, a.dpressure_dh, out.height);
@@ -157,15 +171,16 @@ TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVec
   out.ddensity_dh = Lift(a.ddensity_dh, atmosphere.DensityCurvature(h), out.height);
 
   out.v_air_I = v_I - w_E.cross(p_I);
-  TangentMatrix3 R_EL;
+  TangentMatrix3<W> R_EL;
   R_EL << -sin_lat * cos_lon, -sin_lon, -cos_lat * cos_lon,  //
       -sin_lat * sin_lon, cos_lon, -cos_lat * sin_lon,       //
-      cos_lat, TangentScalar(0.0), -sin_lat;
+      cos_lat, TangentScalar<W>(0.0), -sin_lat;
   out.R_IL = R_IE * R_EL;
-  out.dwind_dh_L = TangentVector3(TangentScalar(0.0), TangentScalar(0.0), TangentScalar(0.0));
+  out.dwind_dh_L =
+      TangentVector3<W>(TangentScalar<W>(0.0), TangentScalar<W>(0.0), TangentScalar<W>(0.0));
   if (wind != nullptr) {
     const auto sample = wind->Evaluate(h);
-    TangentVector3 wind_L;
+    TangentVector3<W> wind_L;
     for (int i = 0; i < 3; ++i) {
       wind_L[i] = Lift(sample.wind_L[i], sample.dwind_dh_L[i], out.height);
     }
@@ -186,51 +201,83 @@ TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVec
   return out;
 }
 
-TangentThrust LiftThrust(const vehicle::EngineThrust& f, const TangentScalar& t_since,
-                         const TangentScalar& pressure) {
-  TangentThrust out;
+template <int W>
+TangentThrust<W> LiftThrust(const vehicle::EngineThrust& f, const TangentScalar<W>& t_since,
+                            const TangentScalar<W>& pressure) {
+  TangentThrust<W> out;
   out.thrust =
-      TangentScalar(f.thrust, f.d_thrust_dt * t_since.v + f.d_thrust_d_pressure * pressure.v);
-  out.flow = TangentScalar(f.flow, f.d_flow_dt * t_since.v);
+      TangentScalar<W>(f.thrust, f.d_thrust_dt * t_since.v + f.d_thrust_d_pressure * pressure.v);
+  out.flow = TangentScalar<W>(f.flow, f.d_flow_dt * t_since.v);
   return out;
 }
 
-TangentForceCoefficients TangentForceCoefficientsAt(const vehicle::AerodynamicsModel& model,
-                                                    const TangentScalar& mach,
-                                                    const TangentScalar& alpha,
-                                                    const TangentScalar& beta) {
+template <int W>
+TangentForceCoefficients<W> TangentForceCoefficientsAt(const vehicle::AerodynamicsModel& model,
+                                                       const TangentScalar<W>& mach,
+                                                       const TangentScalar<W>& alpha,
+                                                       const TangentScalar<W>& beta) {
   const auto c = model.EvaluateForces(mach.a, alpha.a, beta.a);
   const auto lift = [&](const vehicle::AeroValue& v) {
-    return TangentScalar(v.value, v.d_mach * mach.v + v.d_alpha * alpha.v + v.d_beta * beta.v);
+    return TangentScalar<W>(v.value, v.d_mach * mach.v + v.d_alpha * alpha.v + v.d_beta * beta.v);
   };
   return {lift(c.axial), lift(c.side), lift(c.normal)};
 }
 
-TangentScalar TangentMaxQCondition(const TangentVector3& p_I, const TangentVector3& v_I,
-                                   const TangentVector3& a_I, const TangentAirData& air) {
-  const TangentVector3 w_E = TangentConstant(env::EarthAngularVelocity());
-  const TangentVector3 up = p_I / sqrt(p_I.squaredNorm());
-  const TangentScalar hdot = up.dot(v_I - w_E.cross(p_I));
-  TangentVector3 a_air = a_I - w_E.cross(v_I);
+template <int W>
+TangentScalar<W> TangentMaxQCondition(const TangentVector3<W>& p_I, const TangentVector3<W>& v_I,
+                                      const TangentVector3<W>& a_I, const TangentAirData<W>& air) {
+  const TangentVector3<W> w_E = TangentConstant<W>(env::EarthAngularVelocity());
+  const TangentVector3<W> up = p_I / sqrt(p_I.squaredNorm());
+  const TangentScalar<W> hdot = up.dot(v_I - w_E.cross(p_I));
+  TangentVector3<W> a_air = a_I - w_E.cross(v_I);
   a_air -= air.R_IL * air.dwind_dh_L * hdot;
-  const TangentScalar& V = air.airspeed;
+  const TangentScalar<W>& V = air.airspeed;
   return 0.5 * air.ddensity_dh * hdot * V * V + air.density * air.v_air_I.dot(a_air);
 }
 
-TangentScalar TangentFlightCondition(std::string_view name, const TangentVector& x,
-                                     const TangentEvaluation& e, double staging_threshold,
-                                     double heating_threshold) {
+template <int W>
+TangentScalar<W> TangentFlightCondition(std::string_view name, const TangentVector<W>& x,
+                                        const TangentEvaluation<W>& e, double staging_threshold,
+                                        double heating_threshold) {
   if (name == "liftoff") return e.thrust - e.weight;
   if (name == "axial_acceleration") return e.sensed_axial - staging_threshold;
   if (name == "heating") {
-    const TangentScalar& V = e.air.airspeed;
+    const TangentScalar<W>& V = e.air.airspeed;
     return 0.5 * e.air.density * V * V * V - heating_threshold;
   }
   if (name == "ground") return e.air.height + 10.0;
-  const TangentVector3 p(x[0], x[1], x[2]);
-  const TangentVector3 v(x[3], x[4], x[5]);
-  const TangentVector3 a(e.xdot[3], e.xdot[4], e.xdot[5]);
-  return TangentMaxQCondition(p, v, a, e.air);
+  const TangentVector3<W> p(x[0], x[1], x[2]);
+  const TangentVector3<W> v(x[3], x[4], x[5]);
+  const TangentVector3<W> a(e.xdot[3], e.xdot[4], e.xdot[5]);
+  return TangentMaxQCondition<W>(p, v, a, e.air);
 }
+
+// The code above for each width the pass is built for (sim/tangent.h).
+#define TITAN_INSTANTIATE_TANGENT_MODELS(W)                                                        \
+  template TangentVector<W> InitialJets(const Eigen::VectorXd& x0, const Eigen::MatrixXd& dx0_ds); \
+  template TangentMatrix3<W> TangentRotationMatrix(const TangentVector4<W>& q);                    \
+  template TangentVector4<W> TangentQuaternionRate(                                                \
+      const TangentVector4<W>& q, const TangentVector3<W>& w, double stabilisation_gain);          \
+  template TangentVector3<W> TangentGravity(const TangentVector3<W>& r);                           \
+  template TangentMatrix3<W> TangentRotationInertialFromEarthFixed(const TangentScalar<W>& theta); \
+  template TangentAirData<W> ComputeTangentAirData(                                                \
+      const TangentVector3<W>& p_I, const TangentVector3<W>& v_I, const TangentMatrix3<W>& R_IB,   \
+      const TangentScalar<W>& earth_angle, const environment::AtmosphereFit& atmosphere,           \
+      const environment::WindProfile* wind);                                                       \
+  template TangentThrust<W> LiftThrust(const vehicle::EngineThrust& f,                             \
+                                       const TangentScalar<W>& t_since,                            \
+                                       const TangentScalar<W>& pressure);                          \
+  template TangentForceCoefficients<W> TangentForceCoefficientsAt(                                 \
+      const vehicle::AerodynamicsModel& model, const TangentScalar<W>& mach,                       \
+      const TangentScalar<W>& alpha, const TangentScalar<W>& beta);                                \
+  template TangentScalar<W> TangentFlightCondition(                                                \
+      std::string_view name, const TangentVector<W>& x, const TangentEvaluation<W>& e,             \
+      double staging_threshold, double heating_threshold);                                         \
+  template TangentScalar<W> TangentMaxQCondition(                                                  \
+      const TangentVector3<W>& p_I, const TangentVector3<W>& v_I, const TangentVector3<W>& a_I,    \
+      const TangentAirData<W>& air);                                                               \
+  template class OpenLoopRateJets<W>;
+TITAN_FOR_EACH_TANGENT_WIDTH(TITAN_INSTANTIATE_TANGENT_MODELS)
+#undef TITAN_INSTANTIATE_TANGENT_MODELS
 
 }  // namespace titan::sim

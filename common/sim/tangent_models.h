@@ -25,54 +25,61 @@ struct OpenLoopSeed {
   std::size_t segment = 0;    //!< schedule segment
   bool acceleration = false;  //!< wdot_k (true) or w_k (false)
   int axis = 0;               //!< 0 roll, 1 pitch, 2 yaw
-  int direction = 0;          //!< jet direction in [0, kTangentWidth)
+  int direction = 0;          //!< jet direction in [0, the pass's width)
 };
 
 //! The open-loop schedule's commanded rate in jets: its rates and accelerations as constants
 //! plus the seeds.
+template <int W>
 class OpenLoopRateJets {
  public:
   //! Seeds already checked (TangentSeeds::Validate).
   OpenLoopRateJets(const gnc::OpenLoopSchedule& schedule, const std::vector<OpenLoopSeed>& seeds);
   //! gnc::OpenLoopSchedule::CommandedRate(t, phase_time) in jets [rad/s].
-  TangentVector3 Rate(const TangentScalar& t, double phase_time) const;
+  TangentVector3<W> Rate(const TangentScalar<W>& t, double phase_time) const;
 
  private:
   const gnc::OpenLoopSchedule& schedule_;
-  std::vector<TangentVector3> rate_;   // [rad/s] jets of w_k
-  std::vector<TangentVector3> accel_;  // [rad/s^2] jets of wdot_k
+  std::vector<TangentVector3<W>> rate_;   // [rad/s] jets of w_k
+  std::vector<TangentVector3<W>> accel_;  // [rad/s^2] jets of wdot_k
 };
 
 //! Jets of an initial state: values x0, derivatives the rows of dx0_ds (x0.size() x
-//! kTangentWidth; empty: none).
-TangentVector InitialJets(const Eigen::VectorXd& x0, const Eigen::MatrixXd& dx0_ds);
+//! W; empty: none).
+template <int W>
+TangentVector<W> InitialJets(const Eigen::VectorXd& x0, const Eigen::MatrixXd& dx0_ds);
 
 //! R(q) of math::RotationMatrix (the homogeneous quadratic form) in jets.
-TangentMatrix3 TangentRotationMatrix(const TangentVector4& q);
+template <int W>
+TangentMatrix3<W> TangentRotationMatrix(const TangentVector4<W>& q);
 //! math::QuaternionRate in jets.
-TangentVector4 TangentQuaternionRate(const TangentVector4& q, const TangentVector3& w,
-                                     double stabilisation_gain);
+template <int W>
+TangentVector4<W> TangentQuaternionRate(const TangentVector4<W>& q, const TangentVector3<W>& w,
+                                        double stabilisation_gain);
 //! environment::GravityAcceleration in jets (lifted with GravityJacobian).
-TangentVector3 TangentGravity(const TangentVector3& r);
+template <int W>
+TangentVector3<W> TangentGravity(const TangentVector3<W>& r);
 //! R_IE(theta) in jets.
-TangentMatrix3 TangentRotationInertialFromEarthFixed(const TangentScalar& theta);
+template <int W>
+TangentMatrix3<W> TangentRotationInertialFromEarthFixed(const TangentScalar<W>& theta);
 
 //! The air data the equations of motion read (dynamics::AirData), in jets.
+template <int W>
 struct TangentAirData {
-  TangentScalar height;            //!< geodetic [m]
-  TangentScalar pressure;          //!< [Pa]
-  TangentScalar density;           //!< [kg/m^3]
-  TangentScalar speed_of_sound;    //!< [m/s]
-  TangentScalar ddensity_dh;       //!< [kg/m^4]
-  TangentVector3 dwind_dh_L;       //!< [1/s]
-  TangentMatrix3 R_IL;             //!< local NED at the vehicle to I
-  TangentVector3 v_air_I;          //!< [m/s]
-  TangentVector3 v_air_B;          //!< [m/s]
-  TangentScalar airspeed;          //!< [m/s]
-  TangentScalar mach;              //!< [-]
-  TangentScalar dynamic_pressure;  //!< [Pa]
-  TangentScalar alpha;             //!< [rad]
-  TangentScalar beta;              //!< [rad]
+  TangentScalar<W> height;            //!< geodetic [m]
+  TangentScalar<W> pressure;          //!< [Pa]
+  TangentScalar<W> density;           //!< [kg/m^3]
+  TangentScalar<W> speed_of_sound;    //!< [m/s]
+  TangentScalar<W> ddensity_dh;       //!< [kg/m^4]
+  TangentVector3<W> dwind_dh_L;       //!< [1/s]
+  TangentMatrix3<W> R_IL;             //!< local NED at the vehicle to I
+  TangentVector3<W> v_air_I;          //!< [m/s]
+  TangentVector3<W> v_air_B;          //!< [m/s]
+  TangentScalar<W> airspeed;          //!< [m/s]
+  TangentScalar<W> mach;              //!< [-]
+  TangentScalar<W> dynamic_pressure;  //!< [Pa]
+  TangentScalar<W> alpha;             //!< [rad]
+  TangentScalar<W> beta;              //!< [rad]
   //! Above the atmosphere's top, as dynamics::AirData::above_top: height the bound |p_I| - a,
   //! v_air_I = v_I - w x p_I, v_air_B and airspeed in jets; everything else 0 (R_IL identity).
   //! Exact: above the top density and pressure are 0 with all their derivatives.
@@ -82,47 +89,56 @@ struct TangentAirData {
 //! dynamics::ComputeAirData in jets (the geodetic height and the local frame lifted with their
 //! exact gradients: the ellipsoid normal, and north / (M + h), east / ((N + h) cos(lat))), with
 //! its shortcut above the atmosphere's top (the same test on the values).
-TangentAirData ComputeTangentAirData(const TangentVector3& p_I, const TangentVector3& v_I,
-                                     const TangentMatrix3& R_IB, const TangentScalar& earth_angle,
-                                     const environment::AtmosphereFit& atmosphere,
-                                     const environment::WindProfile* wind);
+template <int W>
+TangentAirData<W> ComputeTangentAirData(const TangentVector3<W>& p_I, const TangentVector3<W>& v_I,
+                                        const TangentMatrix3<W>& R_IB,
+                                        const TangentScalar<W>& earth_angle,
+                                        const environment::AtmosphereFit& atmosphere,
+                                        const environment::WindProfile* wind);
 
 //! Thrust and flow of an engine in jets, from its EngineThrust partials: t_since the time since
 //! ignition (solid motors), pressure the ambient pressure.
+template <int W>
 struct TangentThrust {
-  TangentScalar thrust;  //!< [N]
-  TangentScalar flow;    //!< [kg/s]
+  TangentScalar<W> thrust;  //!< [N]
+  TangentScalar<W> flow;    //!< [kg/s]
 };
-TangentThrust LiftThrust(const vehicle::EngineThrust& f, const TangentScalar& t_since,
-                         const TangentScalar& pressure);
+template <int W>
+TangentThrust<W> LiftThrust(const vehicle::EngineThrust& f, const TangentScalar<W>& t_since,
+                            const TangentScalar<W>& pressure);
 
 //! The force coefficients (axial, side, normal) of AerodynamicsModel::EvaluateForces in jets.
+template <int W>
 struct TangentForceCoefficients {
-  TangentScalar axial, side, normal;
+  TangentScalar<W> axial, side, normal;
 };
-TangentForceCoefficients TangentForceCoefficientsAt(const vehicle::AerodynamicsModel& model,
-                                                    const TangentScalar& mach,
-                                                    const TangentScalar& alpha,
-                                                    const TangentScalar& beta);
+template <int W>
+TangentForceCoefficients<W> TangentForceCoefficientsAt(const vehicle::AerodynamicsModel& model,
+                                                       const TangentScalar<W>& mach,
+                                                       const TangentScalar<W>& alpha,
+                                                       const TangentScalar<W>& beta);
 
 //! What a flight's equations of motion give at one (t, x) in jets (both flights' evaluations).
+template <int W>
 struct TangentEvaluation {
-  TangentVector xdot;
-  TangentAirData air;
-  TangentScalar thrust;        //!< [N]
-  TangentScalar sensed_axial;  //!< [m/s^2]
-  TangentScalar weight;        //!< [N]
+  TangentVector<W> xdot;
+  TangentAirData<W> air;
+  TangentScalar<W> thrust;        //!< [N]
+  TangentScalar<W> sensed_axial;  //!< [m/s^2]
+  TangentScalar<W> weight;        //!< [N]
 };
 
 //! The flights' shared conditions in jets from their evaluation e at (t, x): liftoff,
 //! axial_acceleration (less staging_threshold [m/s^2]), heating (less heating_threshold
 //! [W/m^2]), ground, and otherwise max_q.
-TangentScalar TangentFlightCondition(std::string_view name, const TangentVector& x,
-                                     const TangentEvaluation& e, double staging_threshold,
-                                     double heating_threshold);
+template <int W>
+TangentScalar<W> TangentFlightCondition(std::string_view name, const TangentVector<W>& x,
+                                        const TangentEvaluation<W>& e, double staging_threshold,
+                                        double heating_threshold);
 
 //! sim::MaxQCondition in jets.
-TangentScalar TangentMaxQCondition(const TangentVector3& p_I, const TangentVector3& v_I,
-                                   const TangentVector3& a_I, const TangentAirData& air);
+template <int W>
+TangentScalar<W> TangentMaxQCondition(const TangentVector3<W>& p_I, const TangentVector3<W>& v_I,
+                                      const TangentVector3<W>& a_I, const TangentAirData<W>& air);
 
 }  // namespace titan::sim

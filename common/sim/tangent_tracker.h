@@ -35,20 +35,22 @@
 
 namespace titan::sim {
 
+template <int W>
 class TangentTracker final : public SequenceListener {
  public:
   //! Starts at time jet t0 and state jets x0 (their values those the double run starts from).
-  TangentTracker(ButcherTableau tableau, TangentSystem& system, TangentScalar t0, TangentVector x0);
+  TangentTracker(ButcherTableau tableau, TangentSystem<W>& system, TangentScalar<W> t0,
+                 TangentVector<W> x0);
 
   //! Stops following the run once event `name` has fired (the rest of the flight is not
   //! differentiated; the jets stay those just after the event).
   void StopAfter(std::string name) { stop_after_ = std::move(name); }
   bool active() const { return active_; }
 
-  const TangentScalar& t() const { return t_; }  //!< time jet at the last step end or event
-  const TangentVector& x() const { return x_; }  //!< state jets there
+  const TangentScalar<W>& t() const { return t_; }  //!< time jet at the last step end or event
+  const TangentVector<W>& x() const { return x_; }  //!< state jets there
   //! The time jet of a fired event, or null.
-  const TangentScalar* EventTime(std::string_view name) const;
+  const TangentScalar<W>* EventTime(std::string_view name) const;
   long long steps() const { return steps_; }  //!< steps followed
   //! Of which followed by their values alone: before the seeds can act (TangentSystem::
   //! TangentSeedsAct) while every derivative is still zero, a step's derivatives are zero.
@@ -63,32 +65,33 @@ class TangentTracker final : public SequenceListener {
   //! One Runge-Kutta step in jets from (t, x) with a step-length jet h. stage_values (if not
   //! null): the double step's stage derivatives, which replace the values of the jets' own (so
   //! that the stage states are the double step's bit for bit, not within rounding of them).
-  TangentVector Step(const TangentScalar& t, const TangentScalar& h, const TangentVector& x,
-                     const std::vector<Eigen::VectorXd>* stage_values = nullptr) const;
+  TangentVector<W> Step(const TangentScalar<W>& t, const TangentScalar<W>& h,
+                        const TangentVector<W>& x,
+                        const std::vector<Eigen::VectorXd>* stage_values = nullptr) const;
 
  private:
-  TangentScalar TargetTime(const StopConditions& stop, int scheduled_index) const;
-  TangentScalar MovedWith(std::string_view event, double value) const;
+  TangentScalar<W> TargetTime(const StopConditions& stop, int scheduled_index) const;
+  TangentScalar<W> MovedWith(std::string_view event, double value) const;
   // The length one event location of the step from (t_, x_) returns, in jets, from the bracket
   // end b0 (state jets x_b0 there); *x_located gets the state jets at that length.
-  TangentScalar LocatedLength(const EventLocation& location, const TangentScalar& b0,
-                              const TangentVector& x_b0, TangentVector* x_located) const;
+  TangentScalar<W> LocatedLength(const EventLocation& location, const TangentScalar<W>& b0,
+                                 const TangentVector<W>& x_b0, TangentVector<W>* x_located) const;
   void AlignValues(const Eigen::VectorXd& x);
   bool DerivativesZero() const;
 
   ButcherTableau tableau_;
-  TangentSystem& system_;
-  TangentScalar t_;
-  TangentVector x_;
+  TangentSystem<W>& system_;
+  TangentScalar<W> t_;
+  TangentVector<W> x_;
   std::vector<ScheduledOrigin> origins_;
   std::vector<std::string_view> conditions_;
-  std::map<std::string, TangentScalar, std::less<>> event_times_;
+  std::map<std::string, TangentScalar<W>, std::less<>> event_times_;
   std::string stop_after_;
   bool active_ = true;
   bool quiescent_ = true;  // every derivative of t_ and x_ zero so far
   long long steps_ = 0;
   long long value_steps_ = 0;
-  mutable std::vector<TangentVector> k_;  // stage derivatives (scratch)
+  mutable std::vector<TangentVector<W>> k_;  // stage derivatives (scratch)
 };
 
 }  // namespace titan::sim

@@ -48,14 +48,16 @@ MassJetMatrix3 ParallelAxisDerivative(const MassJet3& d, const MassJet3& dd) {
   return m;
 }
 
-TangentScalar Scaled(const MassJet& f, const TangentScalar& mass) {
-  return TangentScalar(f.a, f.v[0] * mass.v);
+template <int W>
+TangentScalar<W> Scaled(const MassJet& f, const TangentScalar<W>& mass) {
+  return TangentScalar<W>(f.a, f.v[0] * mass.v);
 }
 
 }  // namespace
 
-TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel& model,
-                                              const TangentScalar& mass) {
+template <int W>
+TangentMassProperties<W> TangentMassPropertiesAt(const vehicle::MassPropertiesModel& model,
+                                                 const TangentScalar<W>& mass) {
   using vehicle::MassPropertyColumn;
   const vehicle::PayloadCorrection& payload = model.payload_correction();
   // Checks and the clamp as the double model.
@@ -108,7 +110,7 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
     d_inertia = di_t + ParallelAxis(d1) + table_mass * ParallelAxisDerivative(d1, dc_t - dc) +
                 dm * ParallelAxisDerivative(d2, -dc);
   }
-  TangentMassProperties out;
+  TangentMassProperties<W> out;
   for (int i = 0; i < 3; ++i) {
     out.cg_B[i] = Scaled(cg[i], mass);
     for (int j = 0; j < 3; ++j) {
@@ -119,39 +121,42 @@ TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel
   return out;
 }
 
-TangentAeroLoads TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
-                                    const TangentAirData& air, const TangentVector3& cg_B) {
+template <int W>
+TangentAeroLoads<W> TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
+                                       const TangentAirData<W>& air,
+                                       const TangentVector3<W>& cg_B) {
   // Above the atmosphere's top q is 0 with all its derivatives: zero loads, no table read.
   if (air.above_top) return {};
   const auto c = model.EvaluateLoads(air.mach.a, air.alpha.a, air.beta.a);
   const auto lift = [&](const vehicle::AeroValue& v) {
-    return TangentScalar(v.value,
-                         v.d_mach * air.mach.v + v.d_alpha * air.alpha.v + v.d_beta * air.beta.v);
+    return TangentScalar<W>(
+        v.value, v.d_mach * air.mach.v + v.d_alpha * air.alpha.v + v.d_beta * air.beta.v);
   };
   const auto& ref = model.reference();
-  const TangentScalar qs = air.dynamic_pressure * ref.area;
-  TangentAeroLoads out;
-  out.force_B = TangentVector3(-qs * lift(c.axial), qs * lift(c.side), -qs * lift(c.normal));
-  const TangentScalar qsl = qs * ref.length;
-  const TangentVector3 moment_mrp(qsl * lift(c.roll), qsl * lift(c.pitch), qsl * lift(c.yaw));
+  const TangentScalar<W> qs = air.dynamic_pressure * ref.area;
+  TangentAeroLoads<W> out;
+  out.force_B = TangentVector3<W>(-qs * lift(c.axial), qs * lift(c.side), -qs * lift(c.normal));
+  const TangentScalar<W> qsl = qs * ref.length;
+  const TangentVector3<W> moment_mrp(qsl * lift(c.roll), qsl * lift(c.pitch), qsl * lift(c.yaw));
   out.moment_cg_B =
-      moment_mrp + (TangentConstant(ref.moment_reference_point_B) - cg_B).cross(out.force_B);
+      moment_mrp + (TangentConstant<W>(ref.moment_reference_point_B) - cg_B).cross(out.force_B);
   return out;
 }
 
-TangentEngineSet TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
-                                      const TangentScalar& srm_time, bool stage1, bool stage2,
-                                      const TangentScalar& p_ambient) {
-  TangentEngineSet out;
+template <int W>
+TangentEngineSet<W> TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
+                                         const TangentScalar<W>& srm_time, bool stage1, bool stage2,
+                                         const TangentScalar<W>& p_ambient) {
+  TangentEngineSet<W> out;
   out.values = ActiveEngines(vehicle, srm, srm_time.a, stage1, stage2, p_ambient.a);
-  out.total_thrust = TangentScalar(0.0);
-  out.flow = TangentScalar(0.0);
+  out.total_thrust = TangentScalar<W>(0.0);
+  out.flow = TangentScalar<W>(0.0);
   int k = 0;
   if (srm) {
     const auto& motors = vehicle.srm();
     for (int m = 0; m < motors.count(); ++m, ++k) {
       const auto f =
-          LiftThrust(motors.MotorThrust(m, srm_time.a, p_ambient.a), srm_time, p_ambient);
+          LiftThrust<W>(motors.MotorThrust(m, srm_time.a, p_ambient.a), srm_time, p_ambient);
       out.thrust[static_cast<std::size_t>(k)] = f.thrust;
       out.total_thrust += f.thrust;
       out.flow += f.flow;
@@ -161,7 +166,7 @@ TangentEngineSet TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
     if (!(s == 0 ? stage1 : stage2)) continue;
     for (const auto& engine : vehicle.stage(s).engines) {
       if (k == static_cast<int>(out.thrust.size())) break;
-      const auto f = LiftThrust(engine.Thrust(p_ambient.a), TangentScalar(0.0), p_ambient);
+      const auto f = LiftThrust<W>(engine.Thrust(p_ambient.a), TangentScalar<W>(0.0), p_ambient);
       out.thrust[static_cast<std::size_t>(k++)] = f.thrust;
       out.total_thrust += f.thrust;
       out.flow += f.flow;
@@ -170,39 +175,41 @@ TangentEngineSet TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
   return out;
 }
 
-TangentThrustLoads TangentThrustAt(const TangentEngineSet& set, const TangentVector3& cg_B,
-                                   const TangentVector3& c, bool clamp) {
-  TangentThrustLoads out;
-  out.force_B = TangentConstant(Eigen::Vector3d::Zero());
-  out.moment_B = TangentConstant(Eigen::Vector3d::Zero());
+template <int W>
+TangentThrustLoads<W> TangentThrustAt(const TangentEngineSet<W>& set, const TangentVector3<W>& cg_B,
+                                      const TangentVector3<W>& c, bool clamp) {
+  TangentThrustLoads<W> out;
+  out.force_B = TangentConstant<W>(Eigen::Vector3d::Zero());
+  out.moment_B = TangentConstant<W>(Eigen::Vector3d::Zero());
   for (int k = 0; k < set.values.count; ++k) {
     const ActiveEngine& e = set.values.engine[static_cast<std::size_t>(k)];
-    TangentScalar pitch = c[gnc::kPitch] + e.roll_mix[0] * c[gnc::kRoll];
-    TangentScalar yaw = c[gnc::kYaw] + e.roll_mix[1] * c[gnc::kRoll];
+    TangentScalar<W> pitch = c[gnc::kPitch] + e.roll_mix[0] * c[gnc::kRoll];
+    TangentScalar<W> yaw = c[gnc::kYaw] + e.roll_mix[1] * c[gnc::kRoll];
     if (clamp) {
       const double lim = e.max_deflection;
-      if (pitch.a > lim) pitch = TangentScalar(lim);
-      if (pitch.a < -lim) pitch = TangentScalar(-lim);
-      if (yaw.a > lim) yaw = TangentScalar(lim);
-      if (yaw.a < -lim) yaw = TangentScalar(-lim);
+      if (pitch.a > lim) pitch = TangentScalar<W>(lim);
+      if (pitch.a < -lim) pitch = TangentScalar<W>(-lim);
+      if (yaw.a > lim) yaw = TangentScalar<W>(lim);
+      if (yaw.a < -lim) yaw = TangentScalar<W>(-lim);
     }
     using std::tan;
-    TangentVector3 u(TangentScalar(1.0), -tan(yaw), tan(pitch));
+    TangentVector3<W> u(TangentScalar<W>(1.0), -tan(yaw), tan(pitch));
     u /= sqrt(u.squaredNorm());
-    const TangentVector3 force = set.thrust[static_cast<std::size_t>(k)] * u;
+    const TangentVector3<W> force = set.thrust[static_cast<std::size_t>(k)] * u;
     out.force_B += force;
-    out.moment_B += (TangentConstant(e.point_B) - cg_B).cross(force);
+    out.moment_B += (TangentConstant<W>(e.point_B) - cg_B).cross(force);
   }
   if (set.values.roll_jet_torque > 0.0) {
-    TangentScalar u = c[gnc::kRoll] / kRollJetFullCommand;
-    if (clamp && u.a > 1.0) u = TangentScalar(1.0);
-    if (clamp && u.a < -1.0) u = TangentScalar(-1.0);
+    TangentScalar<W> u = c[gnc::kRoll] / kRollJetFullCommand;
+    if (clamp && u.a > 1.0) u = TangentScalar<W>(1.0);
+    if (clamp && u.a < -1.0) u = TangentScalar<W>(-1.0);
     out.moment_B.x() += set.values.roll_jet_torque * u;
   }
   return out;
 }
 
-TangentVector3 TangentSolveSpd(const TangentMatrix3& A, const TangentVector3& b) {
+template <int W>
+TangentVector3<W> TangentSolveSpd(const TangentMatrix3<W>& A, const TangentVector3<W>& b) {
   Eigen::Matrix3d A0;
   Eigen::Vector3d b0;
   for (int i = 0; i < 3; ++i) {
@@ -212,16 +219,34 @@ TangentVector3 TangentSolveSpd(const TangentMatrix3& A, const TangentVector3& b)
   const auto llt = A0.llt();
   const Eigen::Vector3d x0 = llt.solve(b0);
   // Right-hand sides of the derivative: db - dA x0, one column per direction.
-  Eigen::Matrix<double, 3, kTangentWidth> rhs;
+  Eigen::Matrix<double, 3, W> rhs;
   for (int i = 0; i < 3; ++i) {
-    TangentScalar::Vector r = b[i].v;
+    typename TangentScalar<W>::Vector r = b[i].v;
     for (int j = 0; j < 3; ++j) r -= A(i, j).v * x0[j];
     rhs.row(i) = r.transpose();
   }
-  const Eigen::Matrix<double, 3, kTangentWidth> dx = math::LltSolve3<kTangentWidth>(llt, rhs);
-  TangentVector3 x;
-  for (int i = 0; i < 3; ++i) x[i] = TangentScalar(x0[i], dx.row(i).transpose());
+  const Eigen::Matrix<double, 3, W> dx = math::LltSolve3<W>(llt, rhs);
+  TangentVector3<W> x;
+  for (int i = 0; i < 3; ++i) x[i] = TangentScalar<W>(x0[i], dx.row(i).transpose());
   return x;
 }
+
+// The code above for each width the pass is built for (sim/tangent.h).
+#define TITAN_INSTANTIATE_TANGENT_VEHICLE(W)                                                    \
+  template TangentMassProperties<W> TangentMassPropertiesAt(                                    \
+      const vehicle::MassPropertiesModel& model, const TangentScalar<W>& mass);                 \
+  template TangentAeroLoads<W> TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,      \
+                                                  const TangentAirData<W>& air,                 \
+                                                  const TangentVector3<W>& cg_B);               \
+  template TangentEngineSet<W> TangentActiveEngines(                                            \
+      const vehicle::Vehicle& vehicle, bool srm, const TangentScalar<W>& srm_time, bool stage1, \
+      bool stage2, const TangentScalar<W>& p_ambient);                                          \
+  template TangentThrustLoads<W> TangentThrustAt(const TangentEngineSet<W>& set,                \
+                                                 const TangentVector3<W>& cg_B,                 \
+                                                 const TangentVector3<W>& c, bool clamp);       \
+  template TangentVector3<W> TangentSolveSpd(const TangentMatrix3<W>& A,                        \
+                                             const TangentVector3<W>& b);
+TITAN_FOR_EACH_TANGENT_WIDTH(TITAN_INSTANTIATE_TANGENT_VEHICLE)
+#undef TITAN_INSTANTIATE_TANGENT_VEHICLE
 
 }  // namespace titan::sim

@@ -17,45 +17,54 @@
 namespace titan::sim {
 
 //! vehicle::MassProperties in jets.
+template <int W>
 struct TangentMassProperties {
-  TangentVector3 cg_B;              //!< [m]
-  TangentMatrix3 inertia_B;         //!< [kg m^2]
-  TangentMatrix3 d_inertia_d_mass;  //!< [m^2]
+  TangentVector3<W> cg_B;              //!< [m]
+  TangentMatrix3<W> inertia_B;         //!< [kg m^2]
+  TangentMatrix3<W> d_inertia_d_mass;  //!< [m^2]
 };
 //! MassPropertiesModel::Evaluate in jets.
-TangentMassProperties TangentMassPropertiesAt(const vehicle::MassPropertiesModel& model,
-                                              const TangentScalar& mass);
+template <int W>
+TangentMassProperties<W> TangentMassPropertiesAt(const vehicle::MassPropertiesModel& model,
+                                                 const TangentScalar<W>& mass);
 
 //! AerodynamicsModel::Loads(Evaluate(mach, alpha, beta), q, cg_B) in jets.
+template <int W>
 struct TangentAeroLoads {
-  TangentVector3 force_B;      //!< [N]
-  TangentVector3 moment_cg_B;  //!< [N m]
+  TangentVector3<W> force_B;      //!< [N]
+  TangentVector3<W> moment_cg_B;  //!< [N m]
 };
-TangentAeroLoads TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
-                                    const TangentAirData& air, const TangentVector3& cg_B);
+template <int W>
+TangentAeroLoads<W> TangentAeroLoadsAt(const vehicle::AerodynamicsModel& model,
+                                       const TangentAirData<W>& air, const TangentVector3<W>& cg_B);
 
 //! The engines burning (ActiveEngines) with their thrust in jets.
+template <int W>
 struct TangentEngineSet {
-  EngineSet values;                     //!< the double set (points, limits, mix)
-  std::array<TangentScalar, 6> thrust;  //!< [N] per engine
-  TangentScalar total_thrust;           //!< [N]
-  TangentScalar flow;                   //!< [kg/s]
+  EngineSet values;                        //!< the double set (points, limits, mix)
+  std::array<TangentScalar<W>, 6> thrust;  //!< [N] per engine
+  TangentScalar<W> total_thrust;           //!< [N]
+  TangentScalar<W> flow;                   //!< [kg/s]
 };
 //! ActiveEngines in jets; srm_time is the time since SRM ignition.
-TangentEngineSet TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
-                                      const TangentScalar& srm_time, bool stage1, bool stage2,
-                                      const TangentScalar& p_ambient);
+template <int W>
+TangentEngineSet<W> TangentActiveEngines(const vehicle::Vehicle& vehicle, bool srm,
+                                         const TangentScalar<W>& srm_time, bool stage1, bool stage2,
+                                         const TangentScalar<W>& p_ambient);
 
 //! ThrustAt's force and moment in jets (no Jacobians: the derivatives are in the jets).
+template <int W>
 struct TangentThrustLoads {
-  TangentVector3 force_B;   //!< [N]
-  TangentVector3 moment_B;  //!< [N m] about the cg
+  TangentVector3<W> force_B;   //!< [N]
+  TangentVector3<W> moment_B;  //!< [N m] about the cg
 };
-TangentThrustLoads TangentThrustAt(const TangentEngineSet& set, const TangentVector3& cg_B,
-                                   const TangentVector3& c, bool clamp);
+template <int W>
+TangentThrustLoads<W> TangentThrustAt(const TangentEngineSet<W>& set, const TangentVector3<W>& cg_B,
+                                      const TangentVector3<W>& c, bool clamp);
 
 //! x = A^-1 b for a symmetric positive definite A in jets: the value by Cholesky, the
 //! derivative A0^-1 (db - dA x0).
-TangentVector3 TangentSolveSpd(const TangentMatrix3& A, const TangentVector3& b);
+template <int W>
+TangentVector3<W> TangentSolveSpd(const TangentMatrix3<W>& A, const TangentVector3<W>& b);
 
 }  // namespace titan::sim

@@ -15,8 +15,8 @@ namespace titan::targeting {
 
 namespace {
 
-using sim::kTangentWidth;
-using sim::TangentScalar;
+template <int W>
+using TangentScalar = sim::TangentScalar<W>;
 
 // The open-loop schedule parameter of a stage 0 control, or false for the others.
 bool ScheduleParameter(const ControlDefinition& c, sim::OpenLoopSeed* seed) {
@@ -57,10 +57,10 @@ bool StageZeroConstraint(ConstraintQuantity q) {
 
 // The POI rows in jets: the semi-major axis from the state's jets, the plane and e cos/sin of
 // the argument of perigee through OrbitConstraintJacobian.
-TangentScalar PoiJet(ConstraintQuantity q, const sim::TangentVector& x) {
-  using sim::TangentVector3;
-  const TangentVector3 p(x[0], x[1], x[2]);
-  const TangentVector3 v(x[3], x[4], x[5]);
+template <int W>
+TangentScalar<W> PoiJet(ConstraintQuantity q, const sim::TangentVector<W>& x) {
+  const sim::TangentVector3<W> p(x[0], x[1], x[2]);
+  const sim::TangentVector3<W> v(x[3], x[4], x[5]);
   if (q == ConstraintQuantity::kSemiMajorAxis) {
     const double mu = math::CentralBody{}.mu;
     return 1.0 / (2.0 / sqrt(p.squaredNorm()) - v.squaredNorm() / mu);
@@ -72,24 +72,26 @@ TangentScalar PoiJet(ConstraintQuantity q, const sim::TangentVector& x) {
   if (q == ConstraintQuantity::kNode) row = math::kConstraintNode;
   if (q == ConstraintQuantity::kECosArgPerigee) row = math::kConstraintECosArgPerigee;
   if (q == ConstraintQuantity::kESinArgPerigee) row = math::kConstraintESinArgPerigee;
-  TangentScalar out(values[row]);
+  TangentScalar<W> out(values[row]);
   for (int k = 0; k < 6; ++k) out.v += J(row, k) * x[k].v;
   return out;
 }
 
 // ConstraintValues' Kreisselmeier-Steinhauser bound in jets.
-TangentScalar KsAggregate(const std::vector<TangentScalar>& s, double rho) {
+template <int W>
+TangentScalar<W> KsAggregate(const std::vector<TangentScalar<W>>& s, double rho) {
   double m = -std::numeric_limits<double>::infinity();
   for (const auto& v : s) m = std::max(m, v.a);
-  TangentScalar sum(0.0);
+  TangentScalar<W> sum(0.0);
   for (const auto& v : s) sum += exp(rho * (v - m));
   return m + log(sum) / rho;
 }
 
 // The jets of the stage 0 constraints of one pass (rows of `covered` constraints).
-std::vector<TangentScalar> ConstraintJets(const TargetingSpec& spec,
-                                          const mission::Mission& mission,
-                                          const sim::TangentFlightResult& t) {
+template <int W>
+std::vector<TangentScalar<W>> ConstraintJets(const TargetingSpec& spec,
+                                             const mission::Mission& mission,
+                                             const sim::TangentFlightResult<W>& t) {
   const auto& f = t.flight;
   double t_sep = std::numeric_limits<double>::quiet_NaN();
   for (const auto& e : f.events) {
@@ -101,7 +103,7 @@ std::vector<TangentScalar> ConstraintJets(const TargetingSpec& spec,
   }
   const double relief_start = mission.event(mission::EventId::kLoadReliefStart).time;
   const double relief_end = mission.event(mission::EventId::kLoadReliefEnd).time;
-  std::vector<TangentScalar> out(spec.constraints.size());
+  std::vector<TangentScalar<W>> out(spec.constraints.size());
   for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
     const ConstraintDefinition& d = spec.constraints[k];
     switch (d.quantity) {
@@ -119,13 +121,13 @@ std::vector<TangentScalar> ConstraintJets(const TargetingSpec& spec,
       case ConstraintQuantity::kQAlpha:
       case ConstraintQuantity::kQBeta: {
         const double limit = d.upper;
-        std::vector<TangentScalar> s;
+        std::vector<TangentScalar<W>> s;
         for (std::size_t i = 0; i < t.samples.size(); ++i) {
           if (f.history[i].t < relief_start || f.history[i].t > relief_end) continue;
           const auto& sample = t.samples[i];
-          const TangentScalar& angle =
+          const TangentScalar<W>& angle =
               d.quantity == ConstraintQuantity::kQAlpha ? sample.alpha : sample.beta;
-          const TangentScalar r = sample.dynamic_pressure * angle / limit;
+          const TangentScalar<W> r = sample.dynamic_pressure * angle / limit;
           s.push_back(r * r);
         }
         out[k] = limit * sqrt(KsAggregate(s, spec.ks_rho));
@@ -147,62 +149,33 @@ std::vector<TangentScalar> ConstraintJets(const TargetingSpec& spec,
   return out;
 }
 
-}  // namespace
+// One covered control: its schedule seed (aim 0) or its aim kind (1..3), and its column.
+struct Covered {
+  sim::OpenLoopSeed seed;
+  int aim = 0;
+  Eigen::Index column = 0;
+};
 
-NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
-                                 const FiniteDifferenceOptions::ParallelFor& parallel_for,
-                                 const NavePartialsOptions& nave_options) {
+// The passes of width W over the covered controls (in their order), and the partials they give.
+template <int W>
+void RunPasses(const TrajectoryProblem& problem, const sim::FlightOptions& options,
+               const std::vector<Covered>& covered,
+               const FiniteDifferenceOptions::ParallelFor& parallel_for,
+               const NavePartialsOptions& nave_options, NavePartials& out) {
   const TargetingSpec& spec = problem.spec();
-  const auto n = static_cast<Eigen::Index>(spec.controls.size());
   const auto m = static_cast<Eigen::Index>(spec.constraints.size());
-  if (x.size() != n) {
-    throw std::invalid_argument("NAVE partials: x has " + std::to_string(x.size()) +
-                                " entries but the problem has " + std::to_string(n) + " controls");
-  }
-  NavePartials out;
-  out.jacobian = Eigen::MatrixXd::Constant(m, n, std::numeric_limits<double>::quiet_NaN());
-  out.control_covered.assign(spec.controls.size(), false);
-  out.constraint_covered.assign(spec.constraints.size(), false);
-  // Per covered control: its schedule seed (aim 0) or its aim kind (1..3), and its column.
-  struct Covered {
-    sim::OpenLoopSeed seed;
-    int aim = 0;
-    Eigen::Index column = 0;
-  };
-  std::vector<Covered> covered;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const ControlDefinition& c = spec.controls[static_cast<std::size_t>(j)];
-    sim::OpenLoopSeed seed;
-    const int aim = nave_options.stage0_only ? 0 : AimControl(c);
-    if (aim != 0 || ScheduleParameter(c, &seed)) {
-      covered.push_back({seed, aim, j});
-      out.control_covered[static_cast<std::size_t>(j)] = true;
-    }
-  }
-  // The passes' directions in the order the controls enter the flight (the schedule's segments
-  // in their order, which is their time order in the bundled mission; then the aims, which act
-  // once guidance steers), so that the last pass's seeds act as late as they can: until they
-  // do it follows the values alone (sim::SeedActivity). Each direction's derivatives are
-  // computed apart from the others', so the order changes no partial.
-  const auto entry = [](const Covered& c) {
-    return c.aim != 0 ? std::numeric_limits<std::size_t>::max() : c.seed.segment;
-  };
-  std::stable_sort(covered.begin(), covered.end(),
-                   [&](const Covered& a, const Covered& b) { return entry(a) < entry(b); });
-  out.jacobian_objective = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
-  const int passes =
-      std::max(1, static_cast<int>((covered.size() + kTangentWidth - 1) / kTangentWidth));
+  const int passes = std::max(1, static_cast<int>((covered.size() + W - 1) / W));
   out.passes = passes;
-  const sim::FlightOptions options = WithControls(spec, problem.mission(), x, problem.options());
-  std::vector<sim::TangentFlightResult> results(static_cast<std::size_t>(passes));
+  out.width = W;
+  std::vector<sim::TangentFlightResult<W>> results(static_cast<std::size_t>(passes));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(passes));
   const auto pass = [&](int p) {
     try {
       sim::TangentSeeds s;
       if (!nave_options.stage0_only) s.stop_after = "upper_stage_separation";
-      for (std::size_t i = static_cast<std::size_t>(p) * kTangentWidth;
-           i < std::min(covered.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
-        const int direction = static_cast<int>(i % kTangentWidth);
+      for (std::size_t i = static_cast<std::size_t>(p) * W;
+           i < std::min(covered.size(), static_cast<std::size_t>(p + 1) * W); ++i) {
+        const int direction = static_cast<int>(i % W);
         if (covered[i].aim == 1) {
           s.stage1_aim_radius = direction;
         } else if (covered[i].aim == 2) {
@@ -217,9 +190,9 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
       }
       results[static_cast<std::size_t>(p)] =
           problem.model() == FlightModel::k6Dof
-              ? sim::Fly6DofTangent(problem.mission(), problem.wind(), options, s,
-                                    problem.autopilot())
-              : sim::Fly3DofTangent(problem.mission(), problem.wind(), options, s);
+              ? sim::Fly6DofTangent<W>(problem.mission(), problem.wind(), options, s,
+                                       problem.autopilot())
+              : sim::Fly3DofTangent<W>(problem.mission(), problem.wind(), options, s);
     } catch (...) {
       errors[static_cast<std::size_t>(p)] = std::current_exception();
     }
@@ -245,22 +218,96 @@ NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::
   }
   out.objective_covered = complete;
   for (int p = 0; p < passes; ++p) {
-    const std::vector<TangentScalar> jets =
+    const std::vector<TangentScalar<W>> jets =
         ConstraintJets(spec, problem.mission(), results[static_cast<std::size_t>(p)]);
-    for (std::size_t i = static_cast<std::size_t>(p) * kTangentWidth;
-         i < std::min(covered.size(), static_cast<std::size_t>(p + 1) * kTangentWidth); ++i) {
+    for (std::size_t i = static_cast<std::size_t>(p) * W;
+         i < std::min(covered.size(), static_cast<std::size_t>(p + 1) * W); ++i) {
+      const int direction = static_cast<int>(i % W);
       for (Eigen::Index r = 0; r < m; ++r) {
         if (!out.constraint_covered[static_cast<std::size_t>(r)]) continue;
-        out.jacobian(r, covered[i].column) =
-            jets[static_cast<std::size_t>(r)].v[static_cast<int>(i % kTangentWidth)];
+        out.jacobian(r, covered[i].column) = jets[static_cast<std::size_t>(r)].v[direction];
       }
       if (complete) {
         // margin = cutoff mass - burnout mass; the mass at the end is the cutoff mass.
-        out.jacobian_objective[covered[i].column] = results[static_cast<std::size_t>(p)]
-                                                        .x_end[sim::kMassIndex]
-                                                        .v[static_cast<int>(i % kTangentWidth)];
+        out.jacobian_objective[covered[i].column] =
+            results[static_cast<std::size_t>(p)].x_end[sim::kMassIndex].v[direction];
       }
     }
+  }
+}
+
+}  // namespace
+
+int ChooseTangentWidth(int directions, int threads) {
+  if (directions < 1 || threads < 1) {
+    throw std::invalid_argument("ChooseTangentWidth: directions " + std::to_string(directions) +
+                                " and threads " + std::to_string(threads) +
+                                " must both be at least 1");
+  }
+  const auto cost = [&](int width) {
+    const int passes = (directions + width - 1) / width;
+    const int rounds = (passes + threads - 1) / threads;
+    return rounds * (kNavePassOverhead + width);
+  };
+  return cost(sim::kWideTangentWidth) < cost(sim::kTangentWidth) ? sim::kWideTangentWidth
+                                                                 : sim::kTangentWidth;
+}
+
+NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
+                                 const FiniteDifferenceOptions::ParallelFor& parallel_for,
+                                 const NavePartialsOptions& nave_options) {
+  const TargetingSpec& spec = problem.spec();
+  const auto n = static_cast<Eigen::Index>(spec.controls.size());
+  const auto m = static_cast<Eigen::Index>(spec.constraints.size());
+  if (x.size() != n) {
+    throw std::invalid_argument("NAVE partials: x has " + std::to_string(x.size()) +
+                                " entries but the problem has " + std::to_string(n) + " controls");
+  }
+  if (nave_options.threads < 1) {
+    throw std::invalid_argument("NavePartialsOptions.threads is " +
+                                std::to_string(nave_options.threads) + "; it must be at least 1");
+  }
+  if (nave_options.width != 0 && nave_options.width != sim::kTangentWidth &&
+      nave_options.width != sim::kWideTangentWidth) {
+    throw std::invalid_argument("NavePartialsOptions.width is " +
+                                std::to_string(nave_options.width) + "; it must be 0 (chosen), " +
+                                std::to_string(sim::kTangentWidth) + " or " +
+                                std::to_string(sim::kWideTangentWidth));
+  }
+  NavePartials out;
+  out.jacobian = Eigen::MatrixXd::Constant(m, n, std::numeric_limits<double>::quiet_NaN());
+  out.control_covered.assign(spec.controls.size(), false);
+  out.constraint_covered.assign(spec.constraints.size(), false);
+  std::vector<Covered> covered;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const ControlDefinition& c = spec.controls[static_cast<std::size_t>(j)];
+    sim::OpenLoopSeed seed;
+    const int aim = nave_options.stage0_only ? 0 : AimControl(c);
+    if (aim != 0 || ScheduleParameter(c, &seed)) {
+      covered.push_back({seed, aim, j});
+      out.control_covered[static_cast<std::size_t>(j)] = true;
+    }
+  }
+  // The passes' directions in the order the controls enter the flight (the schedule's segments
+  // in their order, which is their time order in the bundled mission; then the aims, which act
+  // once guidance steers), so that the last pass's seeds act as late as they can: until they
+  // do it follows the values alone (sim::SeedActivity). Each direction's derivatives are
+  // computed apart from the others', so the order changes no partial.
+  const auto entry = [](const Covered& c) {
+    return c.aim != 0 ? std::numeric_limits<std::size_t>::max() : c.seed.segment;
+  };
+  std::stable_sort(covered.begin(), covered.end(),
+                   [&](const Covered& a, const Covered& b) { return entry(a) < entry(b); });
+  out.jacobian_objective = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  const sim::FlightOptions options = WithControls(spec, problem.mission(), x, problem.options());
+  const int width = nave_options.width != 0
+                        ? nave_options.width
+                        : ChooseTangentWidth(std::max<int>(1, static_cast<int>(covered.size())),
+                                             parallel_for ? nave_options.threads : 1);
+  if (width == sim::kWideTangentWidth) {
+    RunPasses<sim::kWideTangentWidth>(problem, options, covered, parallel_for, nave_options, out);
+  } else {
+    RunPasses<sim::kTangentWidth>(problem, options, covered, parallel_for, nave_options, out);
   }
   return out;
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/sim/tangent.h"
 #include "common/targeting/finite_differences.h"
 #include "common/targeting/trajectory_problem.h"
 
@@ -29,6 +30,7 @@ struct NavePartials {
   std::vector<bool> control_covered;     //!< per control
   std::vector<bool> constraint_covered;  //!< per constraint
   int passes = 0;                        //!< flights with a variational pass
+  int width = 0;                         //!< the passes' jet width (directions each carries)
   std::string message;                   //!< the flight's message (FlightResult::message)
 };
 
@@ -39,13 +41,31 @@ struct NavePartialsOptions {
   //! itself continues without jets); the other rows, the stage I aim columns and the objective
   //! are then not covered. false: the whole flight (every covered row and column).
   bool stage0_only = false;
+  //! The threads parallel_for runs the passes on at once (the width's choice); >= 1.
+  int threads = 1;
+  //! The passes' jet width: sim::kTangentWidth or sim::kWideTangentWidth; 0 (the default)
+  //! chooses the cheaper one, ChooseTangentWidth(covered controls, threads) (1 thread without
+  //! parallel_for). Every width gives the same partials: each direction is computed apart.
+  int width = 0;
 };
 
+//! What one pass costs beyond its directions, in directions: measured, the 6-DOF pass of the
+//! bundled problem costs about 114 M instructions plus 12.3 M per direction of its width
+//! (callgrind, docs/benchmarks.md "The jets' width").
+inline constexpr int kNavePassOverhead = 9;
+
+//! The jet width that covers `directions` seed directions with passes on `threads` threads at
+//! the least wall time by the cost model rounds x (kNavePassOverhead + width), rounds the
+//! passes' batches of `threads`: for the bundled problem's 15 controls the narrow width on two
+//! threads (two passes at once) and the wide one on one (one pass instead of two). Throws
+//! std::invalid_argument if either is below 1.
+int ChooseTangentWidth(int directions, int threads);
+
 //! The NAVE partials of the problem at controls x (SI, spec order), one variational pass of the
-//! whole flight (of stage 0 with options.stage0_only) per sim::kTangentWidth covered controls,
+//! whole flight (of stage 0 with options.stage0_only) per options.width covered controls,
 //! the passes run through parallel_for if given (FiniteDifferenceOptions::ParallelFor; else one
-//! after another). Throws std::invalid_argument for an x of the wrong size, std::runtime_error
-//! if a flight does not complete stage 0.
+//! after another). Throws std::invalid_argument for an x of the wrong size or bad options,
+//! std::runtime_error if a flight does not complete stage 0.
 NavePartials ComputeNavePartials(const TrajectoryProblem& problem, const Eigen::VectorXd& x,
                                  const FiniteDifferenceOptions::ParallelFor& parallel_for = {},
                                  const NavePartialsOptions& options = {});

@@ -21,6 +21,10 @@ NaveProblem::NaveProblem(const TrajectoryProblem& inner, Options options)
   if (!options_.fallback.Validate(&why)) {
     throw std::invalid_argument("NaveProblem.Options.fallback: " + why);
   }
+  if (options_.threads < 1) {
+    throw std::invalid_argument("NaveProblem.Options.threads is " +
+                                std::to_string(options_.threads) + "; it must be at least 1");
+  }
 }
 
 SolverOptions WithNaveGradients(SolverOptions options) {
@@ -33,6 +37,7 @@ NaveProblem::Options NaveOptionsFrom(const FiniteDifferenceOptions& gradients) {
   NaveProblem::Options o;
   o.fallback = gradients;
   o.parallel_for = gradients.parallel_for;
+  o.threads = std::max(1, gradients.threads);
   if (!o.parallel_for && gradients.threads > 1) {
     o.parallel_for = ThreadPerTaskExecutor(gradients.threads);
   }
@@ -44,6 +49,7 @@ NaveProblem::Counters NaveProblem::counters() const {
   c.gradients = gradients_.load();
   c.kept = kept_served_.load();
   c.passes = passes_.load();
+  c.width = width_.load();
   c.fallbacks = fallbacks_.load();
   c.fallback_evaluations = fallback_evaluations_.load();
   return c;
@@ -59,8 +65,11 @@ bool NaveProblem::Passes(const Eigen::VectorXd& x, Kept* out) const {
   out->covered = false;
   NavePartials p;
   try {
-    p = ComputeNavePartials(inner_, x, options_.parallel_for);
+    NavePartialsOptions o;
+    o.threads = options_.threads;
+    p = ComputeNavePartials(inner_, x, options_.parallel_for, o);
     passes_ += p.passes;
+    width_ = p.width;
     bool covered = p.objective_covered;
     for (bool c : p.constraint_covered) covered = covered && c;
     for (bool c : p.control_covered) covered = covered && c;

@@ -34,9 +34,11 @@ namespace titan::targeting {
 class NaveProblem final : public Problem {
  public:
   struct Options {
-    //! Runs the variational passes (one per sim::kTangentWidth controls); empty: one after
-    //! another on the calling thread.
+    //! Runs the variational passes; empty: one after another on the calling thread.
     FiniteDifferenceOptions::ParallelFor parallel_for;
+    //! The threads parallel_for runs them on at once (>= 1): the passes' width is chosen for it
+    //! (ChooseTangentWidth).
+    int threads = 1;
     //! The differences of a point NAVE does not cover (see the file comment).
     FiniteDifferenceOptions fallback;
     //! Evaluate runs the passes and keeps the derivatives for the point (see the file comment);
@@ -49,6 +51,7 @@ class NaveProblem final : public Problem {
     int gradients = 0;             //!< EvaluateWithGradients calls
     int kept = 0;                  //!< of which served from the passes of the point's Evaluate
     int passes = 0;                //!< variational passes flown
+    int width = 0;                 //!< their jet width (the last point's; 0 before any)
     int fallbacks = 0;             //!< points whose Jacobian came from finite differences
     int fallback_evaluations = 0;  //!< trajectories of those differences (and their values)
   };
@@ -91,6 +94,7 @@ class NaveProblem final : public Problem {
   mutable std::atomic<int> gradients_{0};
   mutable std::atomic<int> kept_served_{0};
   mutable std::atomic<int> passes_{0};
+  mutable std::atomic<int> width_{0};
   mutable std::atomic<int> fallbacks_{0};
   mutable std::atomic<int> fallback_evaluations_{0};
 };

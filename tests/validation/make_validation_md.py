@@ -482,14 +482,14 @@ L += ["", "## NAVE partials against central differences (check)", "",
       "rows at that point; the margin agrees to 5e-3 at the small steps. The stage 0 rows, flown",
       "before the guidance starts, agree there as at the other points (all 56 within 1e-5 at the",
       "steps 0.1 to 0.001): the counts by row under each point.", "",
-      "| flight | wind | entries | within 1e-5 relative | worst relative | within the spread | disagree | within 5e-3 only (worst) | controls | steps | NAVE (2 passes), s | central differences (trajectories), s |",
+      "| flight | wind | entries | within 1e-5 relative | worst relative | within the spread | disagree | within 5e-3 only (worst) | controls | steps | NAVE (passes x width), s | central differences (trajectories), s |",
       "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for name, label, controls, wind, p in nave_runs:
-    L.append("| %s | %s | %d | %d | %.1e | %d | %d | %d (%.1e) | %s | %s | %.3f | %.3f (%d) |" % (
+    L.append("| %s | %s | %d | %d | %.1e | %d | %d | %d (%.1e) | %s | %s | %.3f (%d x %d) | %.3f (%d) |" % (
         label, wind, p["entries"], p["within_relative"], p["worst_relative"], p["within_spread"],
         p["disagree"], p["within_loose"], p["worst_loose"], controls,
-        ", ".join("%g" % v for v in p["relative_steps"]), p["nave_s"], p["central_s"],
-        p["central_trajectories"]))
+        ", ".join("%g" % v for v in p["relative_steps"]), p["nave_s"], p["nave_passes"],
+        p["nave_width"], p["central_s"], p["central_trajectories"]))
 
 
 def agreement(r):

@@ -16,6 +16,12 @@
 namespace titan::gnc {
 namespace {
 
+// The narrow pass's jets (the solve is the same code for every width).
+using SteeringJet = gnc::SteeringJet<math::kTangentWidth>;
+using SteeringJet3 = gnc::SteeringJet3<math::kTangentWidth>;
+using TangentStageAim = gnc::TangentStageAim<math::kTangentWidth>;
+using TangentSteeringSolution = gnc::TangentSteeringSolution<math::kTangentWidth>;
+
 using testing::HasSubstr;
 
 constexpr double kPi = 3.14159265358979323846;

@@ -17,6 +17,10 @@
 namespace titan::sim {
 namespace {
 
+// The narrow pass's jets (the wide pass's partials: NavePartials.WidthsGiveTheSamePartials).
+using TangentScalar = sim::TangentScalar<kTangentWidth>;
+using TangentFlightResult = sim::TangentFlightResult<kTangentWidth>;
+
 using testing_support::Titan4;
 using testing_support::Wind;
 
@@ -104,9 +108,9 @@ void CheckStageZeroPartials(Model model, const std::string& wind_name) {
     seeds.open_loop.push_back({c.segment, c.acceleration, c.axis, static_cast<int>(k)});
   }
   const TangentFlightResult t =
-      model == Model::k3Dof
-          ? Fly3DofTangent(Titan4(), &wind, FlightOptions{}, seeds)
-          : Fly6DofTangent(Titan4(), &wind, FlightOptions{}, seeds, &testing_support::Autopilot());
+      model == Model::k3Dof ? Fly3DofTangent<kTangentWidth>(Titan4(), &wind, FlightOptions{}, seeds)
+                            : Fly6DofTangent<kTangentWidth>(Titan4(), &wind, FlightOptions{}, seeds,
+                                                            &testing_support::Autopilot());
   ASSERT_TRUE(t.flight.completed) << t.flight.message;
   // The jets' value side is the double flight.
   const FlightResult plain = FlyModel(model, wind, FlightOptions{});
@@ -270,9 +274,9 @@ void CheckWholeFlightPartials(Model model, const std::string& wind_name) {
     if (c.kind == 2) seeds.stage1_aim_radius_rate = static_cast<int>(k);
   }
   const TangentFlightResult t =
-      model == Model::k3Dof
-          ? Fly3DofTangent(Titan4(), &wind, FlightOptions{}, seeds)
-          : Fly6DofTangent(Titan4(), &wind, FlightOptions{}, seeds, &testing_support::Autopilot());
+      model == Model::k3Dof ? Fly3DofTangent<kTangentWidth>(Titan4(), &wind, FlightOptions{}, seeds)
+                            : Fly6DofTangent<kTangentWidth>(Titan4(), &wind, FlightOptions{}, seeds,
+                                                            &testing_support::Autopilot());
   ASSERT_TRUE(t.flight.completed) << t.flight.message;
   EXPECT_EQ(t.samples.size(), t.flight.history.size());
   std::vector<TangentScalar> jets(kWholeQuantities);
@@ -333,6 +337,24 @@ TEST(TangentFlight, SixDofWholeFlightPartialsAgreeWithCentralDifferences) {
 
 TEST(TangentFlight, SixDofWholeFlightPartialsAgreeInTheSevereWind) {
   CheckWholeFlightPartials(Model::k6Dof, "severe");
+}
+
+// The seeds' directions must lie within the pass's width, which must be a built one.
+TEST(TangentSeeds, DirectionsLieWithinTheWidth) {
+  TangentSeeds s;
+  s.open_loop.push_back({1, false, 1, 8});
+  EXPECT_THAT([&] { s.Validate(5, 14, kTangentWidth); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("direction 8 is outside [0, 8)")));
+  EXPECT_NO_THROW(s.Validate(5, 14, kWideTangentWidth));
+  EXPECT_THAT([&] { s.Validate(5, 14, 12); }, testing::ThrowsMessage<std::invalid_argument>(
+                                                  testing::HasSubstr("width 12 is not 8 or 16")));
+  s.open_loop.clear();
+  s.stage2_cutoff_true_anomaly = 15;
+  EXPECT_NO_THROW(s.Validate(5, 14, kWideTangentWidth));
+  EXPECT_THAT([&] { s.Validate(5, 14, kTangentWidth); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("stage2_cutoff_true_anomaly: direction 15")));
 }
 
 }  // namespace

@@ -13,6 +13,12 @@
 namespace titan::sim {
 namespace {
 
+// The narrow pass's jets (the tracker is the same code for every width).
+using TangentScalar = sim::TangentScalar<kTangentWidth>;
+using TangentVector = sim::TangentVector<kTangentWidth>;
+using TangentSystem = sim::TangentSystem<kTangentWidth>;
+using TangentTracker = sim::TangentTracker<kTangentWidth>;
+
 // A thrown ball (height y, speed v) pushed by a(t) = sin(t); at its apex (v falls through 0) a
 // drag mode starts and the height jumps to 0.9 y; 0.3 s after the apex a burn adds 5 m/s^2;
 // guidance-like break times every 0.25 s counted from the apex. Everything a flight's

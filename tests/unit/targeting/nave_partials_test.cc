@@ -26,18 +26,55 @@ using sim::testing_support::Wind;
 // park-orbit semi-major axis rows are near-cancellations whose differences scatter by 1e-5
 // from step to step: 47.0527 to 47.0563 over steps 1e-1 to 1e-3 for the calm yaw_rate_1 entry,
 // NAVE 47.0549; the step 3e-2 gives 47.0550.)
+// The largest |a - b| / max(|a|, |b|) over the entries (0 where both are 0, or NaN); infinity
+// where one is NaN and the other not, or the shapes differ.
+double LargestRelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return HUGE_VAL;
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    const double u = a.data()[i], v = b.data()[i];
+    if (std::isnan(u) || std::isnan(v)) {
+      if (std::isnan(u) != std::isnan(v)) return HUGE_VAL;
+      continue;
+    }
+    const double scale = std::max(std::abs(u), std::abs(v));
+    if (scale > 0.0) worst = std::max(worst, std::abs(u - v) / scale);
+  }
+  return worst;
+}
+
 void CheckAgainstCentralDifferences(FlightModel model, const std::string& wind_name) {
   const auto wind = Wind(wind_name);
   const TargetingSpec spec = LoadTargetingSpec(Titan4());
   const TrajectoryProblem problem(Titan4(), spec, &wind, model, {},
                                   model == FlightModel::k6Dof ? &Autopilot() : nullptr);
   const Eigen::VectorXd x = problem.Seed();
+  // One thread: one wide pass of the 15 controls covered.
   const NavePartials nave = ComputeNavePartials(problem, x);
   const Evaluation at_x = problem.Evaluate(x);
   ASSERT_TRUE(at_x.ok) << at_x.message;
   EXPECT_EQ(nave.constraints, at_x.constraints);
-  EXPECT_EQ(nave.passes, 2);  // 15 controls covered, 8 per pass
+  EXPECT_EQ(nave.passes, 1);
+  EXPECT_EQ(nave.width, sim::kWideTangentWidth);
   EXPECT_EQ(nave.objective, at_x.objective);
+  // The narrow passes (two of 8) give the same partials bit for bit: each direction's
+  // derivatives are computed apart from the others'.
+  NavePartialsOptions narrow_options;
+  narrow_options.width = sim::kTangentWidth;
+  const NavePartials narrow = ComputeNavePartials(problem, x, {}, narrow_options);
+  EXPECT_EQ(narrow.passes, 2);
+  EXPECT_EQ(narrow.width, sim::kTangentWidth);
+  const double d_jacobian = LargestRelativeDifference(narrow.jacobian, nave.jacobian);
+  const double d_gradient =
+      LargestRelativeDifference(narrow.jacobian_objective, nave.jacobian_objective);
+  std::printf(
+      "[ measure ] %s %s: narrow against wide passes, largest relative difference %.1e "
+      "(Jacobian), %.1e (gradient)\n",
+      model == FlightModel::k6Dof ? "6dof" : "3dof", wind_name.c_str(), d_jacobian, d_gradient);
+  EXPECT_EQ(d_jacobian, 0.0);
+  EXPECT_EQ(d_gradient, 0.0);
+  EXPECT_EQ(narrow.constraints, nave.constraints);
+  EXPECT_EQ(narrow.objective, nave.objective);
 
   for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
     for (std::size_t j = 0; j < spec.controls.size(); ++j) {
@@ -91,6 +128,40 @@ TEST(NavePartials, SixDofSevereWindJacobianAgreesWithCentralDifferences) {
 
 TEST(NavePartials, ThreeDofJacobianAgreesWithCentralDifferences) {
   CheckAgainstCentralDifferences(FlightModel::k3Dof, "calm");
+}
+
+// The width by the cost model rounds x (overhead + width): the narrow one for at most 8
+// directions, the wide one on one thread for 9 to 16 (one pass instead of two), the narrow
+// one on two threads for 9 to 16 (two passes at once), the wide one for 50 directions on two
+// threads (2 rounds of 2 wide passes against 4 rounds of 2 narrow ones).
+TEST(NavePartials, ChoosesTheCheaperWidth) {
+  EXPECT_EQ(ChooseTangentWidth(1, 1), sim::kTangentWidth);
+  EXPECT_EQ(ChooseTangentWidth(8, 1), sim::kTangentWidth);
+  EXPECT_EQ(ChooseTangentWidth(9, 1), sim::kWideTangentWidth);
+  EXPECT_EQ(ChooseTangentWidth(15, 1), sim::kWideTangentWidth);
+  EXPECT_EQ(ChooseTangentWidth(15, 2), sim::kTangentWidth);
+  EXPECT_EQ(ChooseTangentWidth(16, 2), sim::kTangentWidth);
+  EXPECT_EQ(ChooseTangentWidth(50, 2), sim::kWideTangentWidth);
+  EXPECT_EQ(ChooseTangentWidth(15, 8), sim::kTangentWidth);
+  EXPECT_THAT([] { (void)ChooseTangentWidth(0, 1); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("directions 0")));
+  EXPECT_THAT([] { (void)ChooseTangentWidth(3, 0); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("threads 0")));
+}
+
+TEST(NavePartials, RejectsBadOptions) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k3Dof);
+  NavePartialsOptions o;
+  o.width = 12;
+  EXPECT_THAT([&] { (void)ComputeNavePartials(problem, problem.Seed(), {}, o); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("NavePartialsOptions.width is 12")));
+  o = {};
+  o.threads = 0;
+  EXPECT_THAT([&] { (void)ComputeNavePartials(problem, problem.Seed(), {}, o); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("NavePartialsOptions.threads is 0")));
 }
 
 TEST(NavePartials, RejectsAControlVectorOfTheWrongSize) {

@@ -55,7 +55,8 @@ TEST(NaveProblem, GivesThePlainValueAndTheNavePartials) {
   }
   const NaveProblem::Counters c = nave.counters();
   EXPECT_EQ(c.gradients, 1);
-  EXPECT_EQ(c.passes, 2);
+  EXPECT_EQ(c.passes, 1);  // one thread: one wide pass of the 15 controls
+  EXPECT_EQ(c.width, sim::kWideTangentWidth);
   EXPECT_EQ(c.fallbacks, 0);
   EXPECT_EQ(c.fallback_evaluations, 0);
 }
@@ -76,7 +77,7 @@ TEST(NaveProblem, KeepsThePassesOfAPointsValueForItsDerivatives) {
   EXPECT_EQ(value.objective, plain.objective);
   EXPECT_EQ(value.constraints, plain.constraints);
   EXPECT_EQ(value.message, plain.message);
-  EXPECT_EQ(nave.counters().passes, 2);
+  EXPECT_EQ(nave.counters().passes, 1);
 
   Evaluation with;
   Eigen::VectorXd d_objective;
@@ -89,7 +90,7 @@ TEST(NaveProblem, KeepsThePassesOfAPointsValueForItsDerivatives) {
   NaveProblem::Counters c = nave.counters();
   EXPECT_EQ(c.gradients, 1);
   EXPECT_EQ(c.kept, 1);
-  EXPECT_EQ(c.passes, 2);
+  EXPECT_EQ(c.passes, 1);
 
   // Kept once: the same point's derivatives again, or another point's, run passes.
   Eigen::VectorXd y = x;
@@ -99,7 +100,7 @@ TEST(NaveProblem, KeepsThePassesOfAPointsValueForItsDerivatives) {
   c = nave.counters();
   EXPECT_EQ(c.gradients, 3);
   EXPECT_EQ(c.kept, 1);
-  EXPECT_EQ(c.passes, 6);
+  EXPECT_EQ(c.passes, 3);
   EXPECT_NE(with.objective, plain.objective);
 
   NaveProblem::Options o = CentralFallback();
@@ -123,6 +124,39 @@ TEST(NaveProblem, RejectsInvalidFallbackOptions) {
   o.fallback.relative_step = 0.0;
   EXPECT_THAT([&] { const NaveProblem nave(problem, o); },
               testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("fallback")));
+}
+
+TEST(NaveProblem, RejectsNoThreads) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k3Dof);
+  NaveProblem::Options o = CentralFallback();
+  o.threads = 0;
+  EXPECT_THAT([&] { const NaveProblem nave(problem, o); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("NaveProblem.Options.threads is 0")));
+}
+
+// On two threads the passes are the narrow ones, two at once, with the same partials.
+TEST(NaveProblem, TwoThreadsRunTheNarrowPassesAtOnce) {
+  const TargetingSpec spec = LoadTargetingSpec(Titan4());
+  const TrajectoryProblem problem(Titan4(), spec, nullptr, FlightModel::k3Dof);
+  FiniteDifferenceOptions gradients = CentralFallback().fallback;
+  gradients.threads = 2;
+  const NaveProblem two(problem, NaveOptionsFrom(gradients));
+  const NaveProblem one(problem, CentralFallback());
+  const Eigen::VectorXd x = problem.Seed();
+  Evaluation v2, v1;
+  Eigen::VectorXd g2, g1;
+  Eigen::MatrixXd J2, J1;
+  ASSERT_TRUE(two.EvaluateWithGradients(x, &v2, &g2, &J2));
+  ASSERT_TRUE(one.EvaluateWithGradients(x, &v1, &g1, &J1));
+  EXPECT_EQ(two.counters().passes, 2);
+  EXPECT_EQ(two.counters().width, sim::kTangentWidth);
+  EXPECT_EQ(one.counters().passes, 1);
+  EXPECT_EQ(one.counters().width, sim::kWideTangentWidth);
+  EXPECT_EQ(J2, J1);
+  EXPECT_EQ(g2, g1);
+  EXPECT_EQ(v2.objective, v1.objective);
 }
 
 // The optimiser with NAVE partials takes the steps it takes with central differences: after
