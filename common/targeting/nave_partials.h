@@ -54,10 +54,10 @@ struct NavePartialsOptions {
 //! (callgrind, docs/benchmarks.md "The jets' width").
 inline constexpr int kNavePassOverhead = 9;
 
-//! The jet width that covers `directions` seed directions with passes on `threads` threads at
-//! the least wall time by the cost model rounds x (kNavePassOverhead + width), rounds the
-//! passes' batches of `threads`: for the bundled problem's 15 controls the narrow width on two
-//! threads (two passes at once) and the wide one on one (one pass instead of two). Throws
+//! The jet width that covers `directions` seed directions, the passes on `threads` threads, in
+//! the least wall time by the cost model rounds x (kNavePassOverhead + width), a round being a
+//! batch of `threads` passes at once: for the bundled problem's 15 controls the narrow width on
+//! two threads (two passes at once) and the wide one on one (one pass instead of two). Throws
 //! std::invalid_argument if either is below 1.
 int ChooseTangentWidth(int directions, int threads);
 
