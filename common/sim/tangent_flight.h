@@ -78,7 +78,8 @@ struct TangentFlightResult {
 
 //! The 6-DOF flight with its variational pass (the autopilot's algebraic loop differentiated
 //! through its converged solution: dc = -J^-1 d(residual), J the loop's own Newton matrix).
-//! autopilot null: designed along the flight as Fly6Dof does. Throws as Fly3DofTangent.
+//! autopilot null: designed along the flight as Fly6Dof does. Throws as Fly3DofTangent. W (for
+//! both flights): the jets' width, kTangentWidth or kWideTangentWidth (the widths built).
 template <int W>
 TangentFlightResult<W> Fly6DofTangent(const mission::Mission& mission,
                                       const environment::WindProfile* wind,
