@@ -20,7 +20,7 @@
 namespace titan::sim {
 
 //! The jet widths the variational pass is built for: the seed directions one pass carries
-//! (several passes cover more). A pass costs about as much as 8.7 directions more than its
+//! (several passes cover more). A pass costs about as much as 9 directions more than its
 //! directions alone (docs/benchmarks.md, "The jets' width"), so the narrow passes split a
 //! problem's directions over threads and the wide one carries them in one pass.
 inline constexpr int kTangentWidth = math::kTangentWidth;
