@@ -13,17 +13,14 @@ AirData ComputeAirData(const AirDataInputs& in, const environment::AtmosphereFit
                        const environment::WindProfile* wind) {
   namespace env = titan::environment;
   AirData out;
-  if (in.skip_above_top) {
-    const double bound = in.p_I.norm() - environment::wgs84::kSemiMajorAxis;
-    if (bound > atmosphere.top().top) {
-      out.above_top = true;
-      out.position.latitude = out.position.longitude = std::numeric_limits<double>::quiet_NaN();
-      out.position.height = bound;
-      out.v_air_I = env::EarthRelativeVelocity(in.p_I, in.v_I);
-      out.v_air_B = in.R_IB.transpose() * out.v_air_I;
-      out.airspeed = out.v_air_B.norm();
-      return out;
-    }
+  if (in.skip_above_top && AboveAtmosphereTop(in.p_I, atmosphere)) {
+    out.above_top = true;
+    out.position.latitude = out.position.longitude = std::numeric_limits<double>::quiet_NaN();
+    out.position.height = in.p_I.norm() - environment::wgs84::kSemiMajorAxis;
+    out.v_air_I = env::EarthRelativeVelocity(in.p_I, in.v_I);
+    out.v_air_B = in.R_IB.transpose() * out.v_air_I;
+    out.airspeed = out.v_air_B.norm();
+    return out;
   }
   const Eigen::Matrix3d R_IE = env::RotationInertialFromEarthFixed(in.earth_angle);
   const env::GeodeticFrame g =

@@ -58,6 +58,14 @@ struct AirData {
   bool above_top = false;
 };
 
+//! Whether a vehicle at p_I [m] (inertial, from the Earth's centre) is above the atmosphere's
+//! top (AtmosphereFit::top().top) by the bound |p_I| - a, which the geodetic height never falls
+//! below (the ellipsoid lies within the sphere of radius a): there is no air there.
+inline bool AboveAtmosphereTop(const Eigen::Vector3d& p_I,
+                               const environment::AtmosphereFit& atmosphere) {
+  return p_I.norm() - environment::wgs84::kSemiMajorAxis > atmosphere.top().top;
+}
+
 //! Air data at one instant. The wind may be null (calm). alpha and beta are 0 when the airspeed
 //! is below 1e-6 m/s (on the pad in calm air). Above the atmosphere's top only what
 //! AirData::above_top says (unless in.skip_above_top is false).

@@ -94,8 +94,8 @@ class AtmosphereFit {
   //! Errors of the fit without its top against the exact model on a uniform 2.5 m grid from
   //! -4998.75 m to 85998.75 m and a 25 m grid from 86012.5 m to 999987.5 m (none of it on a fitting
   //! point), the points within [min_altitude, max_altitude] [m], and the value jumps at every band
-  //! join but 86 km (where the standard's two parts meet with a step of their own). Costs about 73
-  //! 000 evaluations of both models over the whole range.
+  //! join but 86 km (where the standard's two parts meet with a step of their own). Costs about
+  //! 73,000 evaluations of both models over the whole range.
   AtmosphereFitReport Report(double min_altitude = StandardAtmosphere1976::kMinAltitude,
                              double max_altitude = StandardAtmosphere1976::kTableTopAltitude) const;
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/dynamics/air_data.h"
 #include "common/environment/earth_frames.h"
 #include "common/environment/gravity.h"
 #include "common/environment/wgs84.h"
@@ -131,7 +132,7 @@ TangentAirData<W> ComputeTangentAirData(const TangentVector3<W>& p_I, const Tang
                                         const env::WindProfile* wind) {
   TangentAirData<W> out;
   const TangentVector3<W> w_E = TangentConstant<W>(env::EarthAngularVelocity());
-  if (ValueOf(p_I).norm() - env::wgs84::kSemiMajorAxis > atmosphere.top().top) {
+  if (dynamics::AboveAtmosphereTop(ValueOf(p_I), atmosphere)) {
     out.above_top = true;
     out.height = sqrt(p_I.squaredNorm()) - env::wgs84::kSemiMajorAxis;
     for (int i = 0; i < 3; ++i) out.R_IL(i, i) = TangentScalar<W>(1.0);  // (zero jets elsewhere)
