@@ -330,7 +330,7 @@ void AscentModes::RunGuidance(double t, const Eigen::VectorXd& x) {
   const auto r =
       guidance_.Cycle(stage1 ? stage1_aim_ : stage2_aim_, t, x.segment<3>(kPositionIndex),
                       x.segment<3>(kVelocityIndex), perf, env::wgs84::kGravitationalParameter,
-                      held_, stage1, burnout, tangent_enabled_ ? &last_solve_ : nullptr);
+                      held_, stage1, burnout, tangent_.any() ? &last_solve_ : nullptr);
   held_ = r.parameters;
   if (!held_.valid) {
     // No parameters to fly yet: the attitude holds; a later converged cycle clears this.

@@ -216,7 +216,15 @@ class AscentModes {
     gnc::TangentStageAim<W> stage2_aim;
   };
   TangentPerWidth<TangentState> tangent_;  // the pass's, in its width
-  bool tangent_enabled_ = false;
+  // The pass's state (EnableTangent<W> ran).
+  template <int W>
+  TangentState<W>& jets() {
+    return *tangent_.template get<W>();
+  }
+  template <int W>
+  const TangentState<W>& jets() const {
+    return *tangent_.template get<W>();
+  }
   // With the variational pass: the last guidance cycle's double solve, which the pass's solve
   // of the same cycle takes instead of solving again.
   gnc::SteeringSolveRecord last_solve_;

@@ -59,7 +59,6 @@ void AscentModes::EnableTangent(int radius_direction, int radius_rate_direction,
     t.stage2_aim.speed.v = speed.v;
   }
   tangent_.template get<W>() = t;
-  tangent_enabled_ = true;
 }
 
 template <int W>
@@ -70,26 +69,24 @@ void AscentModes::TangentRunGuidance(const TangentScalar<W>& t, const TangentVec
   const bool stage1 = steering_ == Steering::kStage1;
   const auto& stage = vehicle_.stage(stage1 ? 0 : 1);
   const TangentScalar<W>& m = x[kMassIndex];
-  const TangentScalar<W> burnout =
-      stage1 ? tangent_.template get<W>()->stage1_ignition + stage.depletion_burn_time()
-             : t + (m - Stage2DepletionMass()) / stage.total_flow();
+  const TangentScalar<W> burnout = stage1 ? jets<W>().stage1_ignition + stage.depletion_burn_time()
+                                          : t + (m - Stage2DepletionMass()) / stage.total_flow();
   const gnc::TangentSteeringSolution<W> r = gnc::SolveSteeringTangent<W>(
-      stage1 ? tangent_.template get<W>()->stage1_aim : tangent_.template get<W>()->stage2_aim, t,
-      Position(x), Velocity(x), stage.total_thrust_vac(), m, stage.total_flow(),
-      environment::wgs84::kGravitationalParameter, tangent_.template get<W>()->held, stage1,
-      burnout, guidance_.options().solver, &last_solve_);
+      stage1 ? jets<W>().stage1_aim : jets<W>().stage2_aim, t, Position(x), Velocity(x),
+      stage.total_thrust_vac(), m, stage.total_flow(), environment::wgs84::kGravitationalParameter,
+      jets<W>().held, stage1, burnout, guidance_.options().solver, &last_solve_);
   if (r.status != gnc::SolveStatus::kConverged) {
     throw std::logic_error("the variational pass's guidance solve did not converge at t = " +
                            std::to_string(t.a) + " s where the flight's did");
   }
-  tangent_.template get<W>()->held = r.parameters;
+  jets<W>().held = r.parameters;
 }
 
 template <int W>
 void AscentModes::TangentOnEvent(std::string_view name, const TangentScalar<W>& t,
                                  const TangentVector<W>& x) {
   if (!tangent_.template get<W>()) return;
-  TangentState<W>& j = *tangent_.template get<W>();
+  TangentState<W>& j = jets<W>();
   if (name == "stage1_ignition") j.stage1_ignition = t;
   if (name == "stage1_guidance_start") {
     const TangentVector4<W> q(x[kCommandQuaternionIndex], x[kCommandQuaternionIndex + 1],
@@ -124,9 +121,9 @@ TangentMatrix3<W> AscentModes::TangentCommandAttitude(const TangentScalar<W>& t,
                               x[kCommandQuaternionIndex + 2], x[kCommandQuaternionIndex + 3]);
     return TangentRotationMatrix<W>(q / sqrt(q.squaredNorm()));
   }
-  TangentVector3<W> x_B = tangent_.template get<W>()->hold_direction;
+  TangentVector3<W> x_B = jets<W>().hold_direction;
   if (steering_ != Steering::kHold && held_.valid) {
-    x_B = gnc::TangentThrustDirection<W>(tangent_.template get<W>()->held, t);
+    x_B = gnc::TangentThrustDirection<W>(jets<W>().held, t);
   }
   const TangentVector3<W> p = Position(x);
   const TangentVector3<W> down = -p / sqrt(p.squaredNorm());
@@ -145,11 +142,10 @@ TangentVector3<W> AscentModes::TangentGuidedCommandRate(const TangentScalar<W>& 
   if (steering_ == Steering::kHold || !held_.valid)
     return TangentConstant<W>(Eigen::Vector3d::Zero());
   constexpr double kDt = 1e-3;  // [s], as CommandRate
-  const TangentVector3<W> u = gnc::TangentThrustDirection<W>(tangent_.template get<W>()->held, t);
-  const TangentVector3<W> u_dot =
-      (gnc::TangentThrustDirection<W>(tangent_.template get<W>()->held, t + kDt) -
-       gnc::TangentThrustDirection<W>(tangent_.template get<W>()->held, t - kDt)) /
-      (2.0 * kDt);
+  const TangentVector3<W> u = gnc::TangentThrustDirection<W>(jets<W>().held, t);
+  const TangentVector3<W> u_dot = (gnc::TangentThrustDirection<W>(jets<W>().held, t + kDt) -
+                                   gnc::TangentThrustDirection<W>(jets<W>().held, t - kDt)) /
+                                  (2.0 * kDt);
   return R_cmd.transpose() * u.cross(u_dot);
 }
 
@@ -166,11 +162,11 @@ TangentScalar<W> AscentModes::TangentStateCondition(std::string_view name,
                                                     const TangentVector<W>& x) const {
   if (name == "stage1_propellant") {
     return vehicle_.stage(0).depletable_propellant() -
-           vehicle_.stage(0).total_flow() * (t - tangent_.template get<W>()->stage1_ignition);
+           vehicle_.stage(0).total_flow() * (t - jets<W>().stage1_ignition);
   }
   if (name == "stage2_propellant") return x[kMassIndex] - Stage2DepletionMass();
   const TangentVector3<W> v = Velocity(x);
-  return sqrt(v.squaredNorm()) - tangent_.template get<W>()->stage2_aim.speed;
+  return sqrt(v.squaredNorm()) - jets<W>().stage2_aim.speed;
 }
 
 // The code above for each width the pass is built for (sim/tangent.h).

@@ -63,6 +63,8 @@ struct TangentPerWidth {
   const std::optional<T<W>>& get() const {
     return const_cast<TangentPerWidth*>(this)->template get<W>();
   }
+  //! Whether one of the widths holds a value.
+  bool any() const { return narrow.has_value() || wide.has_value(); }
 };
 
 //! The jet form of a hybrid system's right-hand side, conditions and event jumps, in the mode
