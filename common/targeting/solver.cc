@@ -32,10 +32,9 @@ struct Entry {
   double worst_ratio = 0.0;       // max_i violation_i / tolerance_i [-]
   int worst_constraint = -1;
   bool feasible = true;
-  //! The flight at this point failed (a trial point of the line search): `failure` says why. The
-  //! solver sees an infinite objective there, a rejected step (see solver.h).
+  //! The flight at this point failed (a trial point of the line search). The solver sees an
+  //! infinite objective there, a rejected step (see solver.h).
   bool failed = false;
-  std::string failure;
 };
 
 // One scaled NLopt row: weight * sign * (c_constraint - bound).
@@ -227,24 +226,23 @@ Entry* Session::Value(const double* u) {
   }
   if (why.empty()) CheckEvaluation(e.value, m_, &why);
   if (!why.empty()) {
+    // Past the seed a failed point is a rejected trial step (an infinite objective, which the
+    // line search answers with a shorter step), up to kMaxFailedTrials in a row.
+    if (!cache_.empty() && options_.algorithm == SolverOptions::kSlsqp &&
+        ++failed_in_a_row_ <= kMaxFailedTrials) {
+      ++failed_trials_;
+      e.failed = true;
+      return &cache_.emplace(std::move(key), std::move(e)).first->second;
+    }
     std::ostringstream s;
     s.precision(17);
     s << "evaluation failed (after iteration " << iteration_ << ") at x = ["
       << e.x.transpose().format(Eigen::IOFormat(Eigen::FullPrecision, 0, ", ")) << "]: " << why;
-    // Past the seed a failed point is a rejected trial step (an infinite objective, which the
-    // line search answers with a shorter step), up to kMaxFailedTrials in a row.
-    if (cache_.empty() || options_.algorithm != SolverOptions::kSlsqp ||
-        ++failed_in_a_row_ > kMaxFailedTrials) {
-      Stop(Halt::kFailure, failed_in_a_row_ > kMaxFailedTrials
-                               ? s.str() + " (" + std::to_string(kMaxFailedTrials) +
-                                     " failed trial points in a row before it)"
-                               : s.str());
-      return nullptr;
+    if (failed_in_a_row_ > kMaxFailedTrials) {
+      s << " (" << kMaxFailedTrials << " failed trial points in a row before it)";
     }
-    ++failed_trials_;
-    e.failed = true;
-    e.failure = s.str();
-    return &cache_.emplace(std::move(key), std::move(e)).first->second;
+    Stop(Halt::kFailure, s.str());
+    return nullptr;
   }
   failed_in_a_row_ = 0;
   Classify(&e);
